@@ -1,0 +1,4 @@
+add_library(uavtb_control
+  src/formation_controller.cc)
+target_include_directories(uavtb_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(uavtb_control PUBLIC uavtb_perception PRIVATE uavtb_warnings)

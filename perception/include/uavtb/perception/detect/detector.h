@@ -1,0 +1,36 @@
+// Detector interface (ARCHITECTURE.md): Detect(const Frame&) -> Detections.
+#pragma once
+
+#include <memory>
+
+#include "uavtb/core/status.h"
+#include "uavtb/perception/messages.h"
+#include "uavtb/render/frame.h"
+
+namespace uavtb::perception {
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  virtual Detections Detect(const render::Frame& frame) = 0;
+};
+
+// Contrast-blob detector: pixels whose colour is close to a target signature
+// (HSV box), cleaned by a morphological opening/closing, grouped into connected
+// components; blobs below a minimum area are discarded. Score = fill ratio.
+struct ColorBlobOptions {
+  // HSV bounds in OpenCV units (H 0..179, S and V 0..255). Defaults match the
+  // testbed's orange leader livery.
+  int h_min = 5, h_max = 22;
+  int s_min = 150, s_max = 255;
+  int v_min = 90, v_max = 255;
+  int min_area_px = 4;
+  int morph_kernel_px = 3;  // closing kernel; 0 disables
+  // Blobs within this many pixels of each other are merged (one vehicle's
+  // rotors appear as separate blobs at long range).
+  int merge_gap_px = 6;
+  Status Validate() const;
+};
+std::unique_ptr<Detector> CreateColorBlobDetector(const ColorBlobOptions& options);
+
+}  // namespace uavtb::perception

@@ -1,0 +1,40 @@
+// Messages between perception and control: plain structs, stamp first.
+// `stamp` is when the data was measured (the frame's exposure); `available`
+// is when a consumer may see it (stamp + the pipeline's compute latency).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "uavtb/core/tick.h"
+#include "uavtb/core/types.h"
+
+namespace uavtb::perception {
+
+struct Detection {
+  cv::Rect2d box;             // pixels
+  Vec2 centroid_px = Vec2::Zero();
+  double area_px = 0;         // pixels in the blob
+  double score = 0;           // detector confidence in [0, 1]
+};
+using Detections = std::vector<Detection>;
+
+enum class TrackState { kTracked, kCoasting, kLost };
+const char* TrackStateName(TrackState s);
+
+// The follower's estimate of its leader.
+struct LeaderEstimate {
+  Tick stamp = 0;
+  Tick available = 0;
+  TrackState state = TrackState::kLost;
+  bool has_measurement = false;   // this update used a detection
+  Vec3 p_world = Vec3::Zero();    // estimated leader position (world frame)
+  Vec3 v_world = Vec3::Zero();    // estimated leader velocity
+  double heading_rad = 0;         // estimated leader heading (from velocity)
+  Vec3 p_cam = Vec3::Zero();      // last measured relative position, camera frame
+  double range_m = 0;             // estimated range from the follower
+  Detection detection;            // the detection used (if has_measurement)
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+}  // namespace uavtb::perception

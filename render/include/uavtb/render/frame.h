@@ -1,0 +1,46 @@
+// What a camera delivers. A Frame is what perception sees: pixels, the camera
+// model and the stamp. Ground truth sits in a separate GroundTruth that only
+// labels, metrics and the recorder receive (ARCHITECTURE.md, Data flow).
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "uavtb/core/tick.h"
+#include "uavtb/core/types.h"
+#include "uavtb/render/camera_model.h"
+
+namespace uavtb::render {
+
+struct Frame {
+  Tick stamp = 0;          // when the image was exposed
+  std::string camera;      // "<vehicle>/<camera>"
+  cv::Mat image;           // CV_8UC3, BGR (OpenCV order), row 0 at the top
+  CameraModel camera_model;
+  bool valid = true;       // false when the frame was dropped (injectors)
+};
+
+// Ground truth for one object (vehicle or actor) in one frame.
+struct ObjectLabel {
+  int label_id = 0;            // sim::ObjectInfo::label_id
+  std::string name;
+  bool in_view = false;        // at least one visible pixel
+  cv::Rect box;                // tight box over the visible pixels
+  int visible_px = 0;          // pixels of this object in the segmentation
+  int unoccluded_px = 0;       // pixels it would cover with nothing in front
+  double visible_fraction = 0; // visible_px / unoccluded_px (0 when not in view)
+  double range_m = 0;          // camera centre to object origin
+  double azimuth_rad = 0;      // atan2(x_cam, z_cam): positive right
+  double elevation_rad = 0;    // atan2(-y_cam, hypot(x_cam, z_cam)): positive up
+  Vec3 p_cam_obj = Vec3::Zero();     // object origin in the camera frame
+  Quat q_cam_obj = Quat::Identity(); // object orientation in the camera frame
+};
+
+struct GroundTruth {
+  cv::Mat depth_m;    // CV_32FC1 metres along the optical axis; empty unless asked
+  cv::Mat object_id;  // CV_16UC1 label_id per pixel, 0 = background; empty unless asked
+  std::vector<ObjectLabel> labels;  // every object whose projection may be in view
+};
+
+}  // namespace uavtb::render

@@ -1,0 +1,28 @@
+# The default scenario is compiled in so `uavtb run` works with no file.
+set(UAVTB_DEFAULT_SCENARIO ${CMAKE_CURRENT_SOURCE_DIR}/leader_follower.yaml)
+set(UAVTB_DEFAULT_SCENARIO_CC ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc)
+add_custom_command(
+  OUTPUT ${UAVTB_DEFAULT_SCENARIO_CC}
+  COMMAND ${CMAKE_COMMAND} -DIN=${UAVTB_DEFAULT_SCENARIO} -DOUT=${UAVTB_DEFAULT_SCENARIO_CC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${UAVTB_DEFAULT_SCENARIO} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake)
+
+add_library(uavtb_scenarios
+  ${UAVTB_DEFAULT_SCENARIO_CC}
+  src/loader.cc
+  src/yaml_reader.cc
+  src/builder.cc
+  src/scheduler.cc
+  src/runner.cc
+  src/recorder.cc
+  src/metrics.cc
+  src/report.cc
+  src/plot.cc
+  src/video.cc)
+target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+target_link_libraries(uavtb_scenarios
+  PUBLIC uavtb_control uavtb_render uavtb_sim
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs opencv_videoio
+          uavtb_warnings)

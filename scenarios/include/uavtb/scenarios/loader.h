@@ -1,0 +1,31 @@
+// Scenario loader and validator. Everything is checked before the first
+// step: unknown keys, wrong types, out-of-range values, missing files and
+// references to undefined vehicles or cameras. The first problem found is
+// returned as one message "file:line: key 'k': what" (core InputErrorMessage).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "uavtb/core/status.h"
+#include "uavtb/scenarios/scenario.h"
+
+namespace uavtb::scenarios {
+
+// Where worlds/ and scenarios/ live: $UAVTB_DATA_DIR if set, else the source tree.
+std::filesystem::path DataRoot();
+
+// Loads and validates a scenario file. Relative file references (world,
+// vehicle template) resolve against the scenario file's folder first, then
+// against DataRoot()/worlds.
+StatusOr<Scenario> LoadScenarioFile(const std::filesystem::path& path);
+
+// Same, from text; `source_name` is used in messages and `base_dir` for paths.
+StatusOr<Scenario> LoadScenarioText(const std::string& yaml, const std::string& source_name,
+                                    const std::filesystem::path& base_dir);
+
+// The default scenario (scenarios/leader_follower.yaml, compiled in).
+StatusOr<Scenario> LoadDefaultScenario();
+const std::string& DefaultScenarioText();
+
+}  // namespace uavtb::scenarios

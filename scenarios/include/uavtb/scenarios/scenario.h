@@ -1,0 +1,106 @@
+// Scenario: the immutable, validated description of one run, loaded from a
+// scenario YAML file (every key is documented in docs/scenarios.md).
+// Units: metres, seconds, degrees where a key says `_deg`, Hz where `_hz`.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uavtb/control/formation_controller.h"
+#include "uavtb/core/types.h"
+#include "uavtb/perception/pipeline.h"
+#include "uavtb/sim/autopilot.h"
+#include "uavtb/sim/world.h"
+
+namespace uavtb::scenarios {
+
+struct VehicleConfig {
+  std::string name;
+  std::string type = "quadrotor";
+  Vec3 start_pos = Vec3(0, 0, 30);
+  double start_yaw_deg = 0;
+  Vec3 livery_rgb = Vec3(1.0, 0.35, 0.0);
+  sim::AutopilotOptions autopilot;
+  std::vector<sim::Waypoint> path;  // empty: hover at start (or under a controller)
+  int line = 0;                     // source line, for messages
+};
+
+struct PerceptionConfig {
+  std::string pipeline = "color_blob";
+  double latency_ms = 30.0;  // declared compute latency
+  std::string target;        // vehicle the pipeline looks for (labels/metrics only)
+  perception::ColorBlobPipelineOptions color_blob;
+};
+
+// Injector chain entries: filled by the camera-effects work; kept as raw
+// (type, parameters) so scenarios can already list them.
+struct InjectorConfig {
+  std::string type;
+  int line = 0;
+};
+
+struct CameraConfig {
+  std::string name;
+  std::string vehicle;
+  sim::CameraMount mount;  // name, pos, rpy, fovy, width, height
+  double rate_hz = 15.0;
+  bool depth = false, segmentation = false;
+  std::optional<PerceptionConfig> perception;
+  std::vector<InjectorConfig> injectors;
+  int line = 0;
+};
+
+struct ControllerConfig {
+  std::string type = "formation";
+  std::string vehicle;  // the vehicle it flies
+  std::string camera;   // camera whose perception feeds it ("nose" on that vehicle)
+  double rate_hz = 50.0;
+  control::FormationOptions formation;
+  int line = 0;
+};
+
+struct EventConfig {
+  enum class Type { kPathChange, kCameraBlackout, kLeaderLoss };
+  Type type = Type::kPathChange;
+  double at_s = 0;     // path_change
+  double from_s = 0, to_s = 0;  // camera_blackout, leader_loss
+  std::string vehicle; // path_change, leader_loss
+  std::string camera;  // camera_blackout: "<vehicle>/<camera>"
+  std::vector<sim::Waypoint> path;
+  int line = 0;
+};
+
+struct ExpectationConfig {
+  std::string metric;              // see docs/scenarios.md, Metrics
+  std::optional<double> min, max;  // bounds, inclusive
+  int line = 0;
+};
+
+struct OutputConfig {
+  bool video = true;
+  double record_rate_hz = 50.0;  // timeseries.csv rows per second
+  std::string video_camera;      // default: the first camera with perception
+};
+
+struct Scenario {
+  std::filesystem::path source;  // the file it came from ("<default>" if compiled in)
+  std::string name;
+  std::uint64_t seed = 1;
+  std::vector<std::uint64_t> seeds;  // optional list for regression runs
+  double duration_s = 60.0;
+  double physics_dt_s = 0.002;
+  double metrics_after_s = 5.0;      // settling time excluded from formation metrics
+  std::filesystem::path world_file;  // resolved, exists
+  std::filesystem::path vehicle_template;  // resolved, exists
+  std::vector<VehicleConfig> vehicles;
+  std::vector<sim::ActorSpec> actors;
+  std::vector<CameraConfig> cameras;
+  std::vector<ControllerConfig> controllers;
+  std::vector<EventConfig> events;
+  std::vector<ExpectationConfig> expectations;
+  OutputConfig output;
+};
+
+}  // namespace uavtb::scenarios

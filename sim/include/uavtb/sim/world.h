@@ -1,0 +1,137 @@
+// World: the only user of mj_* stepping (ARCHITECTURE.md). Built from a
+// WorldSpec: a base world MJCF from worlds/, N vehicles stamped from a vehicle
+// template with name prefixes ("<vehicle>/..."), and scripted actors on mocap
+// bodies. Vehicles move only by MuJoCo dynamics; only mocap actors are scripted.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "uavtb/core/status.h"
+#include "uavtb/core/tick.h"
+#include "uavtb/core/types.h"
+#include "uavtb/sim/quadrotor.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace uavtb::sim {
+
+// A camera fixed to a vehicle body. Zero rpy looks along body +x (forward) with
+// image up along body +z; rpy_deg rotates the camera about body axes
+// (roll about the optical axis, pitch positive = nose up, yaw positive = left).
+struct CameraMount {
+  std::string name;  // unique per vehicle
+  Vec3 pos_body = Vec3(0.15, 0.0, 0.0);
+  Vec3 rpy_deg = Vec3::Zero();
+  double fovy_deg = 60.0;
+  int width = 640;
+  int height = 480;
+};
+
+struct VehicleSpec {
+  std::string name;                // prefix of every MJCF element of this vehicle
+  std::string type = "quadrotor";  // only quadrotor for now
+  Vec3 start_pos = Vec3(0, 0, 30);
+  double start_yaw_rad = 0.0;
+  // Livery: primary colour of arms/rotor guards, RGB in [0,1].
+  Vec3 livery_rgb = Vec3(1.0, 0.35, 0.0);
+  QuadrotorParams params;
+  std::vector<CameraMount> cameras;
+};
+
+// A scripted object on a mocap body, moved along a piecewise-linear path.
+struct ActorSpec {
+  std::string name;
+  std::string shape = "box";  // box | sphere | cylinder | capsule
+  Vec3 size = Vec3(0.5, 0.5, 0.5);
+  Vec3 rgb = Vec3(0.6, 0.6, 0.6);
+  std::vector<double> times_s;   // strictly increasing, times_s[0] = 0
+  std::vector<Vec3> positions;   // same length as times_s
+};
+
+struct WorldSpec {
+  std::filesystem::path world_file;      // base MJCF, e.g. worlds/open_field.xml
+  std::filesystem::path vehicle_template;  // e.g. worlds/quadrotor.xml
+  double timestep_s = 0.002;
+  std::vector<VehicleSpec> vehicles;
+  std::vector<ActorSpec> actors;
+};
+
+// An object that ground-truth labels can refer to: a vehicle or an actor.
+struct ObjectInfo {
+  int label_id = 0;     // 1-based, stable: vehicles first (spec order), then actors
+  std::string name;
+  std::string kind;     // "vehicle" | "actor"
+  int body_id = -1;     // root body in the mjModel
+  std::vector<int> geom_ids;  // every geom of the object (subtree of body_id)
+};
+
+struct MjModelDeleter { void operator()(mjModel_* m) const; };
+struct MjDataDeleter { void operator()(mjData_* d) const; };
+
+class World {
+ public:
+  // Composes the MJCF and compiles it. Errors name the file and line where
+  // MuJoCo reports one (the base world is compiled on its own first, so its
+  // errors point into the world file).
+  static StatusOr<std::unique_ptr<World>> Create(const WorldSpec& spec);
+
+  // The composed MJCF text (for --dump-mjcf and debugging).
+  const std::string& mjcf() const { return mjcf_; }
+
+  // Advances one physics step: applies per-vehicle drag through xfrc_applied,
+  // moves mocap actors along their paths, then mj_step.
+  void Step();
+  Tick time() const { return time_; }
+  Tick timestep() const { return timestep_; }
+
+  int num_vehicles() const { return static_cast<int>(spec_.vehicles.size()); }
+  int VehicleIndex(const std::string& name) const;  // -1 if unknown
+  const VehicleSpec& vehicle_spec(int v) const { return spec_.vehicles[v]; }
+
+  // Ego state of vehicle v (its own IMU/GNSS reading: exact here).
+  VehicleState EgoState(int v) const;
+
+  // Rotor thrust commands in newtons, clamped to the thrust limits; the
+  // actuators' first-order lag (dyntype filter) turns them into thrust.
+  void SetMotorCommands(int v, const std::array<double, 4>& thrust_n);
+
+  // Hides or shows an object in rendering (the leader-loss event).
+  void SetVisible(int label_id, bool visible);
+  bool visible(int label_id) const;
+
+  const std::vector<ObjectInfo>& objects() const { return objects_; }
+  // MuJoCo camera id of camera `camera` on vehicle `vehicle`, -1 if unknown.
+  int CameraId(const std::string& vehicle, const std::string& camera) const;
+
+  // Ground-truth pose of an object's root body (labels and metrics only).
+  Vec3 ObjectPosition(int label_id) const;
+  Quat ObjectOrientation(int label_id) const;
+
+  const mjModel_* model() const { return model_.get(); }
+  mjData_* data() const { return data_.get(); }
+
+ private:
+  World() = default;
+  WorldSpec spec_;
+  std::string mjcf_;
+  std::unique_ptr<mjModel_, MjModelDeleter> model_;
+  std::unique_ptr<mjData_, MjDataDeleter> data_;
+  std::vector<ObjectInfo> objects_;
+  std::vector<bool> visible_;
+  Tick time_ = 0;
+  Tick timestep_ = 2000;
+  // Per vehicle: body id, actuator ids, mocap id per actor ... (implementation detail)
+  struct VehicleHandles {
+    int body_id = -1;
+    std::array<int, 4> actuator_ids{};
+  };
+  std::vector<VehicleHandles> handles_;
+  std::vector<int> actor_mocap_ids_;
+};
+
+}  // namespace uavtb::sim
