@@ -1,1 +1,8 @@
 # Google Benchmark programs (speed is measured here, never asserted in tests).
+add_executable(bench_render bench_render.cc)
+target_link_libraries(bench_render PRIVATE uavtb_render benchmark::benchmark uavtb_warnings)
+target_compile_definitions(bench_render PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+add_executable(bench_perception bench_perception.cc)
+target_link_libraries(bench_perception PRIVATE uavtb_perception benchmark::benchmark uavtb_warnings)
+target_compile_definitions(bench_perception PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

@@ -1,1 +1,1 @@
-# tests for scenarios
+# Loader/validator tests (scenario_loader_test) and runner/scenario tests (scenario_run_test).
