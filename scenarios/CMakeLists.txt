@@ -18,6 +18,7 @@ add_library(uavtb_scenarios
   src/metrics.cc
   src/report.cc
   src/plot.cc
+  src/run_plots.cc
   src/video.cc)
 target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,0 +1,265 @@
+#include "uavtb/scenarios/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "builder.h"
+#include "metrics.h"
+#include "recorder.h"
+#include "report.h"
+#include "run_plots.h"
+#include "stage_timer.h"
+#include "uavtb/core/atomic_file.h"
+#include "uavtb/core/frames.h"
+#include "video.h"
+
+namespace uavtb::scenarios {
+
+std::optional<double> RunResult::Metric(const std::string& name) const {
+  for (const auto& m : metrics) {
+    if (m.name == name) return m.value;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+using perception::LeaderEstimate;
+using perception::TrackState;
+
+double TrackCode(TrackState s) {
+  return s == TrackState::kTracked ? 0.0 : (s == TrackState::kCoasting ? 1.0 : 2.0);
+}
+
+std::vector<std::string> Columns(const Scenario& s) {
+  std::vector<std::string> c = {"t"};
+  for (const auto& v : s.vehicles) {
+    for (const char* k : {"_x", "_y", "_z", "_vx", "_vy", "_vz", "_yaw"}) c.push_back(v.name + k);
+  }
+  for (const auto& ctl : s.controllers) {
+    const std::string& f = ctl.vehicle;
+    for (const char* k :
+         {"_true_rel_x", "_true_rel_y", "_true_rel_z", "_est_rel_x", "_est_rel_y", "_est_rel_z",
+          "_est_leader_x", "_est_leader_y", "_est_leader_z", "_track", "_range_true", "_range_est",
+          "_leader_heading_true", "_leader_heading_est", "_formation_err", "_err_x", "_err_y",
+          "_err_z", "_cmd_vx", "_cmd_vy", "_cmd_vz", "_cmd_yaw", "_mode"}) {
+      c.push_back(f + k);
+    }
+  }
+  return c;
+}
+
+// True formation error of one follower: ground truth, metrics only.
+Vec3 TrueFormationError(const sim::World& w, const ControllerStage& c) {
+  const Vec3 p_leader = w.EgoState(c.leader_vehicle).p_world;
+  const double yaw_leader = YawOf(w.EgoState(c.leader_vehicle).q_world_body);
+  const Vec3 p_des = p_leader + RotZ(yaw_leader) * c.config->formation.offset_leader_frame;
+  return w.EgoState(c.vehicle).p_world - p_des;
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, double duration_s) : enabled_(enabled), duration_s_(duration_s) {}
+  void Update(double sim_s, double wall_s) {
+    if (!enabled_ || wall_s - last_wall_ < 0.25) return;
+    last_wall_ = wall_s;
+    const double frac = std::min(1.0, sim_s / duration_s_);
+    const int filled = static_cast<int>(frac * 30);
+    const double eta = frac > 0 ? wall_s * (1 - frac) / frac : 0;
+    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  sim %.1f/%.0f s  ETA %.0f s ", filled,
+                 "##############################", 30 - filled, "", frac * 100, sim_s, duration_s_, eta);
+    std::fflush(stderr);
+  }
+  void Done() {
+    if (enabled_) std::fprintf(stderr, "\r%*s\r", 80, "");
+  }
+
+ private:
+  bool enabled_;
+  double duration_s_;
+  double last_wall_ = -1;
+};
+
+const render::ObjectLabel* FindLabel(const render::GroundTruth& truth, int label_id) {
+  for (const auto& l : truth.labels) {
+    if (l.label_id == label_id) return &l;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  result.scenario = s.name;
+  result.seed = opt.seed.value_or(s.seed);
+  auto built = BuildRun(s, result.seed);
+  if (!built.ok()) return built.status();
+  RunState& run = *built.value();
+  sim::World& w = *run.world;
+  result.notes = run.notes;
+  result.out_dir = opt.out_dir.empty() ? std::filesystem::path("out") / s.name : opt.out_dir;
+
+  // Nothing is written before the world and renderer built successfully.
+  std::unique_ptr<VideoRecorder> video;
+  int video_camera = -1;
+  if (opt.write_outputs) {
+    std::error_code ec;
+    std::filesystem::create_directories(result.out_dir, ec);
+    if (ec) return Status::Error("cannot create output folder " + result.out_dir.string());
+    for (size_t i = 0; i < run.cameras.size(); ++i) {
+      const auto& c = run.cameras[i];
+      const bool chosen = s.output.video_camera.empty() ? (c.pipeline && video_camera < 0)
+                                                        : s.output.video_camera == c.full_name;
+      if (chosen) video_camera = static_cast<int>(i);
+    }
+    if (opt.video && s.output.video && video_camera >= 0) {
+      const auto& c = run.cameras[video_camera];
+      std::string file = c.full_name;
+      std::replace(file.begin(), file.end(), '/', '_');
+      video = std::make_unique<VideoRecorder>(result.out_dir / (file + ".avi"),
+                                              1e6 / static_cast<double>(run.scheduler->period(c.schedule_id)));
+    }
+  }
+
+  const Tick step = w.timestep();
+  const Tick end = FromSeconds(s.duration_s);
+  const int record_id = run.scheduler->Add("recorder", RoundPeriod(s.output.record_rate_hz, step).period);
+  Recorder recorder(Columns(s));
+  MetricsAccumulator metrics(s.metrics_after_s);
+  StageTimer timer;
+  Progress progress(opt.progress, s.duration_s);
+
+  for (Tick t = 0;; t += step) {
+    ApplyEvents(s, t, run);
+
+    for (size_t ci = 0; ci < run.cameras.size(); ++ci) {
+      CameraStage& cam = run.cameras[ci];
+      if (!run.scheduler->Due(cam.schedule_id, t)) continue;
+      render::GroundTruth truth;
+      StatusOr<render::Frame> frame = [&] {
+        StageTimer::Scope scope(timer, "render");
+        return run.renderer->Render(w, cam.full_name, cam.request, &truth);
+      }();
+      if (!frame.ok()) return frame.status();
+      if (CameraBlackedOut(s, cam.full_name, t)) frame->image.setTo(cv::Scalar::all(0));
+      ++cam.frames;
+      const render::ObjectLabel* target = FindLabel(truth, cam.target_label_id);
+      if (target && target->in_view) ++cam.frames_target_visible;
+      LeaderEstimate estimate;
+      if (cam.pipeline) {
+        {
+          StageTimer::Scope scope(timer, "perception");
+          estimate = cam.pipeline->Process(frame.value(), w.EgoState(cam.vehicle));
+        }
+        estimate.stamp = t;
+        estimate.available = t + cam.latency;
+        if (estimate.has_measurement) {
+          ++cam.frames_with_detection;
+          if (target && target->in_view) {
+            metrics.AddRange(estimate.p_cam.norm(), target->p_cam_obj.norm());
+            const double c = estimate.p_cam.normalized().dot(target->p_cam_obj.normalized());
+            metrics.AddBearing(RadToDeg(std::acos(std::clamp(c, -1.0, 1.0))));
+          }
+        }
+        cam.estimates.Push(estimate.available, estimate);
+      }
+      if (video && static_cast<int>(ci) == video_camera) {
+        StageTimer::Scope scope(timer, "video");
+        const perception::Detections none;
+        if (Status st = video->Add(frame.value(), cam.pipeline ? cam.pipeline->last_detections() : none,
+                                   cam.pipeline ? &estimate : nullptr, target);
+            !st.ok()) {
+          return st;
+        }
+      }
+    }
+
+    for (auto& ctl : run.controllers) {
+      if (!run.scheduler->Due(ctl.schedule_id, t)) continue;
+      StageTimer::Scope scope(timer, "control");
+      const LeaderEstimate* e = run.cameras[ctl.camera_stage].estimates.Latest(t);
+      control::FormationInput in;
+      in.now = t;
+      in.ego = w.EgoState(ctl.vehicle);
+      if (e) in.leader = *e;
+      ctl.has_estimate = e != nullptr;
+      ctl.last_estimate = in.leader;
+      const double dt = ToSeconds(run.scheduler->period(ctl.schedule_id));
+      ctl.command = control::ComputeFormation(ctl.config->formation, in, ctl.state, dt);
+      run.vehicles[ctl.vehicle].autopilot->SetVelocitySetpoint(ctl.command.v_world, ctl.command.yaw_rad);
+      metrics.AddTrackState(in.leader.state, dt);
+    }
+
+    if (run.scheduler->Due(record_id, t)) {
+      StageTimer::Scope scope(timer, "record");
+      std::vector<double> row = {ToSeconds(t)};
+      for (int v = 0; v < w.num_vehicles(); ++v) {
+        const VehicleState st = w.EgoState(v);
+        row.insert(row.end(), {st.p_world.x(), st.p_world.y(), st.p_world.z(), st.v_world.x(),
+                               st.v_world.y(), st.v_world.z(), YawOf(st.q_world_body)});
+      }
+      for (const auto& ctl : run.controllers) {
+        const VehicleState f = w.EgoState(ctl.vehicle), l = w.EgoState(ctl.leader_vehicle);
+        const Vec3 rel_true = l.p_world - f.p_world;
+        const LeaderEstimate& e = ctl.last_estimate;
+        const Vec3 rel_est = ctl.has_estimate ? Vec3(e.p_world - f.p_world) : Vec3::Zero();
+        const Vec3 err = TrueFormationError(w, ctl);
+        metrics.AddFormation(ToSeconds(t), err.norm());
+        const auto& c = ctl.command;
+        row.insert(row.end(),
+                   {rel_true.x(), rel_true.y(), rel_true.z(), rel_est.x(), rel_est.y(), rel_est.z(),
+                    e.p_world.x(), e.p_world.y(), e.p_world.z(), TrackCode(e.state), rel_true.norm(),
+                    ctl.has_estimate ? e.range_m : 0.0, YawOf(l.q_world_body), e.heading_rad, err.norm(),
+                    err.x(), err.y(), err.z(), c.v_world.x(), c.v_world.y(), c.v_world.z(), c.yaw_rad,
+                    static_cast<double>(c.mode)});
+      }
+      recorder.Add(std::move(row));
+    }
+
+    if (t >= end) break;
+    {
+      StageTimer::Scope scope(timer, "autopilot");
+      const double dt = ToSeconds(step);
+      for (int v = 0; v < w.num_vehicles(); ++v) {
+        w.SetMotorCommands(v, run.vehicles[v].autopilot->Update(w.EgoState(v), dt));
+      }
+    }
+    {
+      StageTimer::Scope scope(timer, "physics");
+      w.Step();
+    }
+    progress.Update(ToSeconds(t),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  }
+  progress.Done();
+
+  result.metrics = metrics.Finish();
+  result.expectations = CheckExpectations(s.expectations, result.metrics);
+  result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
+                              [](const ExpectationResult& e) { return e.pass; });
+  result.timings = timer.Summary();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.real_time_factor = s.duration_s / result.wall_s;
+
+  if (opt.write_outputs) {
+    if (video) {
+      if (Status st = video->Finish(); !st.ok()) return st;
+    }
+    if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok()) return st;
+    if (opt.plots) {
+      if (Status st = WriteRunPlots(s, recorder, result.out_dir); !st.ok()) return st;
+    }
+    if (Status st = WriteFileAtomic(result.out_dir / "timing.json", TimingJson(s, result)); !st.ok()) return st;
+    if (Status st = WriteFileAtomic(result.out_dir / "report.json", ReportJson(s, run, result)); !st.ok()) {
+      return st;
+    }
+  }
+  return result;
+}
+
+}  // namespace uavtb::scenarios

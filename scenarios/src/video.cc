@@ -1,0 +1,63 @@
+#include "video.h"
+
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "uavtb/core/atomic_file.h"
+
+namespace uavtb::scenarios {
+
+VideoRecorder::~VideoRecorder() {
+  if (writer_) {
+    writer_->release();
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);  // an unfinished video is not left behind
+  }
+}
+
+Status VideoRecorder::Add(const render::Frame& frame, const perception::Detections& detections,
+                          const perception::LeaderEstimate* estimate,
+                          const render::ObjectLabel* truth) {
+  if (!writer_) {
+    // The temporary keeps the .avi extension so OpenCV picks the container.
+    tmp_ = path_.parent_path() / (".tmp-" + path_.filename().string());
+    writer_ = std::make_unique<cv::VideoWriter>();
+    if (!writer_->open(tmp_.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                       fps_, frame.image.size())) {
+      writer_.reset();
+      return Status::Error("cannot open video " + tmp_.string());
+    }
+  }
+  frame.image.copyTo(canvas_);
+  if (truth && truth->in_view) {
+    cv::rectangle(canvas_, truth->box, cv::Scalar(200, 200, 200), 1);
+  }
+  for (const auto& d : detections) {
+    cv::rectangle(canvas_, cv::Rect(d.box) + cv::Point(-3, -3) + cv::Size(6, 6), cv::Scalar(0, 220, 0), 2);
+  }
+  char line[160];
+  const char* state = estimate ? perception::TrackStateName(estimate->state) : "no estimate";
+  std::snprintf(line, sizeof line, "t %.2f s  track %s", ToSeconds(frame.stamp), state);
+  const cv::Scalar colour = (estimate && estimate->state == perception::TrackState::kTracked)
+                                ? cv::Scalar(0, 220, 0)
+                                : cv::Scalar(0, 140, 255);
+  cv::rectangle(canvas_, cv::Rect(0, 0, canvas_.cols, 48), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(canvas_, line, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv::LINE_AA);
+  if (estimate) {
+    std::snprintf(line, sizeof line, "range est %.1f m  true %.1f m", estimate->range_m,
+                  truth ? truth->range_m : 0.0);
+    cv::putText(canvas_, line, cv::Point(8, 40), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(230, 230, 230),
+                1, cv::LINE_AA);
+  }
+  writer_->write(canvas_);
+  return Status::Ok();
+}
+
+Status VideoRecorder::Finish() {
+  if (!writer_) return Status::Ok();
+  writer_->release();
+  writer_.reset();
+  return CommitTempFile(tmp_, path_);
+}
+
+}  // namespace uavtb::scenarios

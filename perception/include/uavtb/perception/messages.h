@@ -12,8 +12,12 @@
 namespace uavtb::perception {
 
 struct Detection {
-  cv::Rect2d box;             // pixels
-  Vec2 centroid_px = Vec2::Zero();
+  // Pixel-index bounds in the cv::Rect convention: the blob covers columns
+  // box.x .. box.x + box.width - 1. With CameraModel's pixel centres its edges
+  // lie at box.x - 0.5 and box.x + box.width - 0.5, its centre at
+  // box.x + (box.width - 1) / 2 (same for rows).
+  cv::Rect2d box;
+  Vec2 centroid_px = Vec2::Zero();  // mean of the blob's pixel centres
   double area_px = 0;         // pixels in the blob
   double score = 0;           // detector confidence in [0, 1]
 };

@@ -15,9 +15,12 @@ class Detector {
   virtual Detections Detect(const render::Frame& frame) = 0;
 };
 
-// Contrast-blob detector: pixels whose colour is close to a target signature
-// (HSV box), cleaned by a morphological opening/closing, grouped into connected
-// components; blobs below a minimum area are discarded. Score = fill ratio.
+// Colour-blob detector: pixels whose colour lies in a target signature (HSV
+// box), cleaned by a morphological closing, grouped into 8-connected
+// components; components whose boxes lie within merge_gap_px of each other are
+// merged (transitively), and merged blobs below min_area_px are discarded.
+// Score = box fill ratio, discounted near the minimum area. Detections come
+// sorted by area, largest first. An invalid or all-black frame yields none.
 struct ColorBlobOptions {
   // HSV bounds in OpenCV units (H 0..179, S and V 0..255). Defaults match the
   // testbed's orange leader livery.

@@ -17,10 +17,27 @@
 namespace uavtb::perception {
 
 struct LeaderTrackerOptions {
-  double leader_span_m = 0.58;      // width of the leader seen from behind
+  // Width of the leader seen from behind. Default: the testbed quadrotor
+  // (sim::QuadrotorParams), rotor discs of radius r = 0.127 m on arms of
+  // a = 0.225 m at ±45°: 2·a·sin 45° + 2·r = 0.572 m.
+  double leader_span_m = 0.572;
+  // When true the span follows the aspect angle alpha (leader heading minus
+  // line-of-sight azimuth) of an X quadrotor, 2·a·max(|sin b|, |cos b|) + 2·r
+  // with b = 45° - alpha and a derived from leader_span_m; it grows by ~23 %
+  // at 45° aspect, which is what a leader turning ahead of the follower shows.
+  // False: constant leader_span_m.
+  bool quad_x_aspect = true;
+  double leader_rotor_radius_m = 0.127;
+  // Added to the detection's box width before range-from-size. The colour
+  // threshold keeps anti-aliased edge pixels only above a coverage that
+  // depends on the background (about 0.5-0.65 for grey/blue sky with the
+  // default HSV box), so the box is slightly narrower than the silhouette;
+  // measured on area-sampled synthetic renders (tests/perception).
+  double width_correction_px = 0.0;
   double bearing_sigma_px = 1.0;    // measurement noise, pixels
   double size_sigma_px = 1.0;       // width noise, pixels
   double accel_sigma = 2.0;         // process noise, m/s^2 (white acceleration)
+  double init_speed_sigma = 10.0;   // m/s, velocity prior when a track starts
   double coast_s = 1.0;             // coasting before the track is declared lost
   double gate_sigma = 5.0;          // Mahalanobis gate for associating detections
   double min_heading_speed = 1.0;   // below this the heading estimate is held
@@ -32,12 +49,19 @@ class LeaderTracker {
   explicit LeaderTracker(const LeaderTrackerOptions& options);
 
   // One update at the frame's stamp. `ego` is the follower's own state at
-  // exposure; `camera` gives intrinsics and the mount.
+  // exposure; `camera` gives intrinsics and the mount. The track is tracked
+  // when this update used a detection, coasting while the time since the last
+  // used detection is <= coast_s, and lost on the first update after that;
+  // the next detection after lost starts a new track.
   LeaderEstimate Update(const Detections& detections, const render::CameraModel& camera,
                         const VehicleState& ego, Tick stamp);
   void Reset();
 
  private:
+  struct Measurement;
+  void Predict(Tick stamp);
+  double SpanM(double los_azimuth_rad) const;
+
   LeaderTrackerOptions opt_;
   bool initialised_ = false;
   Tick last_stamp_ = 0;
@@ -45,6 +69,8 @@ class LeaderTracker {
   Eigen::Matrix<double, 6, 1> x_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 6> P_ = Eigen::Matrix<double, 6, 6>::Identity();
   double heading_ = 0;
+  bool heading_valid_ = false;  // heading_ came from this track's velocity
+  Vec3 p_cam_last_ = Vec3::Zero();
 };
 
 }  // namespace uavtb::perception

@@ -1,0 +1,40 @@
+// Small line-plot renderer on OpenCV (PNG output for reports): axes with
+// "nice" ticks, grid, title, axis labels, legend, horizontal reference lines
+// and shaded x-intervals. Enough for trajectories and error-over-time plots.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "uavtb/core/status.h"
+
+namespace uavtb::scenarios {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  cv::Scalar color = cv::Scalar(200, 80, 30);  // BGR
+  int thickness = 2;
+  bool dashed = false;
+  bool mark_start = false;  // a dot at the first point
+};
+
+struct PlotSpec {
+  std::string title, x_label, y_label;
+  int width = 900, height = 600;
+  bool equal_aspect = false;  // same metres per pixel on both axes (top-down maps)
+  std::vector<PlotSeries> series;
+  std::vector<std::pair<double, std::string>> hlines;  // y value, label
+  std::vector<std::pair<double, double>> shaded_x;     // [x0, x1] intervals
+};
+
+cv::Mat RenderPlot(const PlotSpec& spec);
+Status WritePlotPng(const PlotSpec& spec, const std::filesystem::path& path);
+
+// Tick positions covering [lo, hi] with about `target` steps of 1, 2 or 5 x 10^k.
+std::vector<double> NiceTicks(double lo, double hi, int target = 6);
+
+}  // namespace uavtb::scenarios
