@@ -1,1 +1,134 @@
-int main() { return 0; }
+// Render cost per frame on the real world: open_field.xml with a leader 20 m
+// ahead of a follower whose nose cameras (320x240, 640x480, 1280x720) render
+// it. Three request levels: colour only; colour + depth; colour + depth +
+// segmentation + labels (with unoccluded counts). Counters break each frame
+// down as RenderTimings does (ms per frame, averaged over iterations).
+//
+//   bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "uavtb/render/renderer.h"
+#include "uavtb/sim/world.h"
+
+namespace uavtb::render {
+namespace {
+
+struct Resolution {
+  const char* camera;
+  int width, height;
+};
+constexpr Resolution kResolutions[] = {
+    {"nose320", 320, 240}, {"nose640", 640, 480}, {"nose1280", 1280, 720}};
+
+sim::WorldSpec BenchSpec() {
+  sim::WorldSpec spec;
+  spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
+  spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
+  sim::VehicleSpec leader;
+  leader.name = "leader";
+  leader.start_pos = Vec3(20, 0, 30);
+  sim::VehicleSpec follower;
+  follower.name = "follower";
+  follower.start_pos = Vec3(0, 0, 30);
+  follower.livery_rgb = Vec3(0.2, 0.3, 0.9);
+  for (const Resolution& r : kResolutions) {
+    sim::CameraMount mount;
+    mount.name = r.camera;
+    mount.width = r.width;
+    mount.height = r.height;
+    follower.cameras.push_back(mount);
+  }
+  spec.vehicles = {leader, follower};
+  return spec;
+}
+
+// One world and renderer for every benchmark (creating them takes seconds).
+struct Bench {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<Renderer> renderer;
+  std::string error;
+};
+
+Bench& GetBench() {
+  static Bench* bench = [] {
+    auto* b = new Bench;
+    StatusOr<std::unique_ptr<sim::World>> world = sim::World::Create(BenchSpec());
+    if (!world.ok()) {
+      b->error = "World::Create: " + world.status().message();
+      return b;
+    }
+    b->world = std::move(world).value();
+    b->world->Step();  // kinematics of a stepped state
+    StatusOr<std::unique_ptr<Renderer>> renderer = Renderer::Create(*b->world);
+    if (!renderer.ok()) {
+      b->error = "Renderer::Create: " + renderer.status().message();
+      return b;
+    }
+    b->renderer = std::move(renderer).value();
+    return b;
+  }();
+  return *bench;
+}
+
+enum Level { kRgb = 0, kRgbDepth = 1, kAll = 2 };
+
+void BM_Render(benchmark::State& state) {
+  Bench& bench = GetBench();
+  if (!bench.error.empty()) {
+    state.SkipWithError(bench.error.c_str());
+    return;
+  }
+  const Resolution& resolution = kResolutions[state.range(0)];
+  const auto level = static_cast<Level>(state.range(1));
+  RenderRequest request;
+  request.depth = level >= kRgbDepth;
+  request.segmentation = request.labels = request.visibility = level >= kAll;
+  const std::string camera = std::string("follower/") + resolution.camera;
+
+  GroundTruth truth;
+  RenderTimings sum;
+  for (auto _ : state) {
+    StatusOr<Frame> frame = bench.renderer->Render(*bench.world, camera, request, &truth);
+    if (!frame.ok()) {
+      state.SkipWithError(frame.status().message().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(frame->image.data);
+    const RenderTimings& t = bench.renderer->last_timings();
+    sum.scene_ms += t.scene_ms;
+    sum.rgb_ms += t.rgb_ms;
+    sum.depth_ms += t.depth_ms;
+    sum.segmentation_ms += t.segmentation_ms;
+    sum.labels_ms += t.labels_ms;
+    sum.gl_draw_ms += t.gl_draw_ms;
+    sum.gl_read_ms += t.gl_read_ms;
+    sum.drawn_geoms = t.drawn_geoms;
+  }
+  const auto avg = benchmark::Counter::kAvgIterations;
+  state.counters["scene_ms"] = benchmark::Counter(sum.scene_ms, avg);
+  state.counters["rgb_ms"] = benchmark::Counter(sum.rgb_ms, avg);
+  state.counters["depth_ms"] = benchmark::Counter(sum.depth_ms, avg);
+  state.counters["seg_ms"] = benchmark::Counter(sum.segmentation_ms, avg);
+  state.counters["labels_ms"] = benchmark::Counter(sum.labels_ms, avg);
+  state.counters["draw_ms"] = benchmark::Counter(sum.gl_draw_ms, avg);
+  state.counters["read_ms"] = benchmark::Counter(sum.gl_read_ms, avg);
+  state.counters["geoms"] = sum.drawn_geoms;
+  static const char* kLevelNames[] = {"rgb", "rgb+depth", "rgb+depth+seg+labels"};
+  state.SetLabel(std::to_string(resolution.width) + "x" + std::to_string(resolution.height) +
+                 " " + kLevelNames[level]);
+}
+
+BENCHMARK(BM_Render)
+    ->ArgsProduct({{0, 1, 2}, {kRgb, kRgbDepth, kAll}})
+    ->ArgNames({"res", "level"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();  // llvmpipe rasterises on its own threads
+
+}  // namespace
+}  // namespace uavtb::render
+
+BENCHMARK_MAIN();

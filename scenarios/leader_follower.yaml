@@ -1,0 +1,52 @@
+# Leader following from pixels: the follower keeps 20 m behind the leader
+# using only its nose camera (colour-blob detector + Kalman tracker) while the
+# leader flies east and then turns 45 degrees left. Keys: docs/scenarios.md.
+name: leader_follower
+description: follower holds 20 m behind a leader that turns 45 degrees, from its nose camera alone
+seed: 1
+duration: 60
+physics_dt: 0.002
+metrics_after: 5
+world: open_field.xml
+vehicle_template: quadrotor.xml
+
+vehicles:
+  - name: leader
+    start: {position: [0, 0, 30], yaw_deg: 0}
+    livery: [1.0, 0.35, 0.0]
+    path:
+      - {position: [150, 0, 30], speed: 6}
+      - {position: [320, 170, 30], speed: 6}
+  - name: follower
+    start: {position: [-20, 0, 30], yaw_deg: 0}
+    livery: [0.2, 0.4, 0.85]    # blue: only the leader wears the orange the detector looks for
+
+cameras:
+  - name: nose
+    vehicle: follower
+    mount: {position: [0.15, 0, 0], rpy_deg: [0, 3, 0]}
+    fovy_deg: 60
+    width: 640
+    height: 480
+    rate_hz: 15
+    perception:
+      pipeline: color_blob
+      latency_ms: 30
+      target: leader
+
+controllers:
+  - type: formation
+    vehicle: follower
+    camera: nose
+    rate_hz: 50
+    offset: [-20, 0, 0]
+    gains: {kp: 0.6, ki: 0.02, kd: 0.1, kff: 1.0}
+    limits: {integrator: 2.0, max_speed: 12, max_climb: 3}
+    lost: {hold_s: 2}
+
+expectations:
+  - {metric: formation_error_rms, max: 1.5}
+  - {metric: formation_error_max, max: 4}
+  - {metric: longest_lost_s, max: 0.5}
+
+output: {video: true, record_rate_hz: 50, video_camera: follower/nose}

@@ -1,0 +1,164 @@
+// Formation controller (see the header for the law and the declared modes).
+//
+// Derivative term: with e = p_des - p_follower and p_des moving with the
+// leader, de/dt = v_leader + d/dt[Rz(psi)] offset - v_follower. Differencing
+// e would differentiate the estimate's range noise (tens of centimetres per
+// frame at 20 m) and kick on every re-initialisation; v_leader is already
+// the tracker's filtered velocity and v_follower is the clean ego velocity,
+// so kd acts on their difference. The heading-rate term is left out: the
+// heading itself comes from the filtered velocity and its derivative would
+// be noisier still.
+//
+// Anti-windup: clamping plus conditional integration (Astrom & Hagglund,
+// "Advanced PID Control", 2006, sec. 3.5): an axis group (horizontal,
+// vertical) keeps a new integral only if its command is unsaturated or the
+// new integral is smaller in magnitude.
+#include "uavtb/control/formation_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "uavtb/core/frames.h"
+
+namespace uavtb::control {
+namespace {
+
+// Horizontal speed and climb limits; returns which groups were limited.
+struct Saturated {
+  bool xy = false, z = false;
+};
+
+Saturated Saturate(const FormationOptions& o, Vec3& v) {
+  Saturated s;
+  const double speed_xy = v.head<2>().norm();
+  if (speed_xy > o.max_speed) {
+    v.head<2>() *= o.max_speed / speed_xy;
+    s.xy = true;
+  }
+  if (std::abs(v.z()) > o.max_climb) {
+    v.z() = std::copysign(o.max_climb, v.z());
+    s.z = true;
+  }
+  return s;
+}
+
+// Per-axis clamp so that |ki * integral| <= integrator_limit.
+Vec3 ClampIntegral(const FormationOptions& o, const Vec3& integral) {
+  if (o.ki <= 0) return Vec3::Zero();
+  const double limit = o.integrator_limit / o.ki;
+  return integral.cwiseMax(-limit).cwiseMin(limit);
+}
+
+Status NonNegative(const char* name, double v) {
+  if (v >= 0 && std::isfinite(v)) return Status::Ok();
+  return Status::Error(std::string("formation: ") + name + " must be >= 0, got " +
+                       std::to_string(v));
+}
+
+VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
+                            FormationState& st) {
+  if (st.lost_since < 0) {
+    st.lost_since = in.now;
+    st.integral.setZero();  // the error it integrated no longer applies
+    st.has_prev = false;
+    if (!st.has_last) st.last.yaw_rad = YawOf(in.ego.q_world_body);
+  }
+  VelocityCommand cmd;
+  cmd.stamp = in.now;
+  const bool hold = st.has_last && in.now - st.lost_since < FromSeconds(o.lost_hold_s);
+  cmd.mode = hold ? FormationMode::kLostHold : FormationMode::kLostHover;
+  cmd.v_world = hold ? st.last.v_world : Vec3::Zero();
+  cmd.yaw_rad = st.last.yaw_rad;
+  return cmd;
+}
+
+}  // namespace
+
+const char* FormationModeName(FormationMode m) {
+  switch (m) {
+    case FormationMode::kFollowing:
+      return "following";
+    case FormationMode::kCoasting:
+      return "coasting";
+    case FormationMode::kLostHold:
+      return "lost_hold";
+    case FormationMode::kLostHover:
+      return "lost_hover";
+  }
+  return "unknown";
+}
+
+VelocityCommand ComputeFormation(const FormationOptions& options, const FormationInput& input,
+                                 FormationState& state, double dt) {
+  const perception::LeaderEstimate& leader = input.leader;
+  if (leader.state == perception::TrackState::kLost) return LostCommand(options, input, state);
+  state.lost_since = -1;
+
+  VelocityCommand cmd;
+  cmd.stamp = input.now;
+  cmd.mode = leader.state == perception::TrackState::kTracked ? FormationMode::kFollowing
+                                                               : FormationMode::kCoasting;
+  // The estimate describes the leader at its stamp; bring it to now.
+  const double age_s =
+      std::clamp(ToSeconds(input.now - leader.stamp), 0.0, options.max_extrapolation_s);
+  const Vec3 p_leader = leader.p_world + leader.v_world * age_s;
+  const Vec3 p_des = p_leader + RotZ(leader.heading_rad) * options.offset_leader_frame;
+  const Vec3 e = p_des - input.ego.p_world;
+  const Vec3 e_dot = leader.v_world - input.ego.v_world;
+
+  auto command = [&](const Vec3& integral) {
+    return Vec3(options.kff * leader.v_world + options.kp * e + options.ki * integral +
+                options.kd * e_dot);
+  };
+  if (cmd.mode == FormationMode::kFollowing && dt > 0) {
+    const Vec3 candidate = ClampIntegral(options, state.integral + e * dt);
+    Vec3 v = command(candidate);
+    const Saturated sat = Saturate(options, v);
+    if (!sat.xy || candidate.head<2>().norm() < state.integral.head<2>().norm()) {
+      state.integral.head<2>() = candidate.head<2>();
+    }
+    if (!sat.z || std::abs(candidate.z()) < std::abs(state.integral.z())) {
+      state.integral.z() = candidate.z();
+    }
+  }
+  cmd.v_world = command(state.integral);
+  Saturate(options, cmd.v_world);
+
+  // Yaw towards the leader keeps it in the forward camera; too close for a
+  // meaningful bearing, keep the previous yaw.
+  const Vec3 to_leader = p_leader - input.ego.p_world;
+  if (to_leader.head<2>().norm() > 0.5) {
+    cmd.yaw_rad = std::atan2(to_leader.y(), to_leader.x());
+  } else {
+    cmd.yaw_rad = state.has_last ? state.last.yaw_rad : YawOf(input.ego.q_world_body);
+  }
+  cmd.error_world = e;
+
+  state.prev_error = e;
+  state.has_prev = true;
+  state.last = cmd;
+  state.has_last = true;
+  return cmd;
+}
+
+Status FormationOptions::Validate() const {
+  if (!offset_leader_frame.allFinite()) {
+    return Status::Error("formation: offset_leader_frame must be finite");
+  }
+  for (const auto& [name, value] :
+       {std::pair{"kp", kp}, {"ki", ki}, {"kd", kd}, {"kff", kff},
+        {"integrator_limit", integrator_limit}, {"lost_hold_s", lost_hold_s},
+        {"max_extrapolation_s", max_extrapolation_s}}) {
+    if (Status s = NonNegative(name, value); !s.ok()) return s;
+  }
+  if (!(max_speed > 0)) {
+    return Status::Error("formation: max_speed must be > 0, got " + std::to_string(max_speed));
+  }
+  if (!(max_climb > 0)) {
+    return Status::Error("formation: max_climb must be > 0, got " + std::to_string(max_climb));
+  }
+  return Status::Ok();
+}
+
+}  // namespace uavtb::control

@@ -1,0 +1,642 @@
+// Scenario loader and validator: YAML text -> Scenario, every key documented in
+// docs/scenarios.md. Sections are parsed in a fixed order (top level, files,
+// vehicles, actors, cameras, controllers, events, expectations, output) so a
+// reference can only name something already validated; the first problem
+// found is the one reported.
+#include "uavtb/scenarios/loader.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "yaml_reader.h"
+
+namespace uavtb::scenarios {
+
+extern const char* const kDefaultScenarioYaml;
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml_reader::Above;
+using yaml_reader::AboveUpTo;
+using yaml_reader::AtLeast;
+using yaml_reader::Closed;
+using yaml_reader::Document;
+using yaml_reader::Exclusive;
+using yaml_reader::Field;
+using yaml_reader::FormatNumber;
+using yaml_reader::Keys;
+using yaml_reader::Map;
+using yaml_reader::Range;
+using yaml_reader::ReadFields;
+using yaml_reader::SuggestionSuffix;
+using yaml_reader::Value;
+
+constexpr char kDefaultSourceName[] = "<default:scenarios/leader_follower.yaml>";
+constexpr char kDefaultVehicleTemplate[] = "quadrotor.xml";
+constexpr Range kPositive = Above(0);
+constexpr Range kNonNegative = AtLeast(0);
+constexpr Range kUnit = Closed(0, 1);
+constexpr Range kRate = AboveUpTo(0, 1000);
+
+// Gains may be zero (kd_vel_z is by default); limits, speeds and radii may not.
+using AutopilotField = Field<sim::AutopilotOptions, double>;
+constexpr AutopilotField kAutopilotFields[] = {
+    {"kp_pos", &sim::AutopilotOptions::kp_pos, kPositive},
+    {"max_speed_xy", &sim::AutopilotOptions::max_speed_xy, kPositive},
+    {"max_speed_z", &sim::AutopilotOptions::max_speed_z, kPositive},
+    {"kp_vel_xy", &sim::AutopilotOptions::kp_vel_xy, kPositive},
+    {"ki_vel_xy", &sim::AutopilotOptions::ki_vel_xy, kNonNegative},
+    {"kd_vel_xy", &sim::AutopilotOptions::kd_vel_xy, kNonNegative},
+    {"kp_vel_z", &sim::AutopilotOptions::kp_vel_z, kPositive},
+    {"ki_vel_z", &sim::AutopilotOptions::ki_vel_z, kNonNegative},
+    {"kd_vel_z", &sim::AutopilotOptions::kd_vel_z, kNonNegative},
+    {"max_accel_xy", &sim::AutopilotOptions::max_accel_xy, kPositive},
+    {"max_tilt_deg", &sim::AutopilotOptions::max_tilt_deg, Exclusive(0, 90)},
+    {"integrator_limit", &sim::AutopilotOptions::integrator_limit, kNonNegative},
+    {"kp_att_rp", &sim::AutopilotOptions::kp_att_rp, kPositive},
+    {"kp_att_yaw", &sim::AutopilotOptions::kp_att_yaw, kPositive},
+    {"max_rate_rp", &sim::AutopilotOptions::max_rate_rp, kPositive},
+    {"max_rate_yaw", &sim::AutopilotOptions::max_rate_yaw, kPositive},
+    {"kp_rate_rp", &sim::AutopilotOptions::kp_rate_rp, kPositive},
+    {"ki_rate_rp", &sim::AutopilotOptions::ki_rate_rp, kNonNegative},
+    {"kd_rate_rp", &sim::AutopilotOptions::kd_rate_rp, kNonNegative},
+    {"kp_rate_yaw", &sim::AutopilotOptions::kp_rate_yaw, kPositive},
+    {"ki_rate_yaw", &sim::AutopilotOptions::ki_rate_yaw, kNonNegative},
+    {"acceptance_radius_m", &sim::AutopilotOptions::acceptance_radius_m, kPositive},
+};
+
+using DetectorField = Field<perception::ColorBlobOptions, int>;
+constexpr DetectorField kDetectorFields[] = {
+    {"h_min", &perception::ColorBlobOptions::h_min, Closed(0, 179)},
+    {"h_max", &perception::ColorBlobOptions::h_max, Closed(0, 179)},
+    {"s_min", &perception::ColorBlobOptions::s_min, Closed(0, 255)},
+    {"s_max", &perception::ColorBlobOptions::s_max, Closed(0, 255)},
+    {"v_min", &perception::ColorBlobOptions::v_min, Closed(0, 255)},
+    {"v_max", &perception::ColorBlobOptions::v_max, Closed(0, 255)},
+    {"min_area_px", &perception::ColorBlobOptions::min_area_px, AtLeast(1)},
+    {"morph_kernel_px", &perception::ColorBlobOptions::morph_kernel_px, kNonNegative},
+    {"merge_gap_px", &perception::ColorBlobOptions::merge_gap_px, kNonNegative},
+};
+
+using TrackerField = Field<perception::LeaderTrackerOptions, double>;
+constexpr TrackerField kTrackerFields[] = {
+    {"leader_span_m", &perception::LeaderTrackerOptions::leader_span_m, kPositive},
+    {"leader_rotor_radius_m", &perception::LeaderTrackerOptions::leader_rotor_radius_m,
+     kNonNegative},
+    {"width_correction_px", &perception::LeaderTrackerOptions::width_correction_px, Closed(-2, 2)},
+    {"bearing_sigma_px", &perception::LeaderTrackerOptions::bearing_sigma_px, kPositive},
+    {"size_sigma_px", &perception::LeaderTrackerOptions::size_sigma_px, kPositive},
+    {"accel_sigma", &perception::LeaderTrackerOptions::accel_sigma, kPositive},
+    {"init_speed_sigma", &perception::LeaderTrackerOptions::init_speed_sigma, kPositive},
+    {"coast_s", &perception::LeaderTrackerOptions::coast_s, kNonNegative},
+    {"gate_sigma", &perception::LeaderTrackerOptions::gate_sigma, kPositive},
+    {"min_heading_speed", &perception::LeaderTrackerOptions::min_heading_speed, kNonNegative},
+};
+constexpr std::string_view kTrackerBoolKey = "quad_x_aspect";
+
+using FormationField = Field<control::FormationOptions, double>;
+constexpr FormationField kGainFields[] = {
+    {"kp", &control::FormationOptions::kp, kPositive},
+    {"ki", &control::FormationOptions::ki, kNonNegative},
+    {"kd", &control::FormationOptions::kd, kNonNegative},
+    {"kff", &control::FormationOptions::kff, kNonNegative},
+};
+constexpr FormationField kLimitFields[] = {
+    {"integrator", &control::FormationOptions::integrator_limit, kNonNegative},
+    {"max_speed", &control::FormationOptions::max_speed, kPositive},
+    {"max_climb", &control::FormationOptions::max_climb, kPositive},
+    {"max_extrapolation_s", &control::FormationOptions::max_extrapolation_s, kNonNegative},
+};
+constexpr FormationField kLostFields[] = {
+    {"hold_s", &control::FormationOptions::lost_hold_s, kNonNegative},
+};
+
+Keys Views(const std::vector<std::string>& names) { return Keys(names.begin(), names.end()); }
+
+std::string LineRef(int line) { return "line " + std::to_string(line); }
+
+class Parser {
+ public:
+  Parser(Document& doc, fs::path base_dir) : doc_(doc), base_dir_(std::move(base_dir)) {}
+
+  std::optional<Scenario> Parse(const Value& root) {
+    const std::optional<Map> top =
+        Map::Open(root,
+                  {"name", "description", "seed", "seeds", "duration", "physics_dt",
+                   "metrics_after", "world", "vehicle_template", "vehicles", "actors", "cameras",
+                   "controllers", "events", "expectations", "output"},
+                  {"name", "duration", "world", "vehicles"});
+    if (!top) return std::nullopt;
+    ParseRun(*top);
+    s_.world_file = ResolveFile(*top, "world", "world", "");
+    s_.vehicle_template =
+        ResolveFile(*top, "vehicle_template", "vehicle template", kDefaultVehicleTemplate);
+    ForEach(*top, "vehicles", true, &Parser::ParseVehicle);
+    ForEach(*top, "actors", false, &Parser::ParseActor);
+    ForEach(*top, "cameras", false, &Parser::ParseCamera);
+    ForEach(*top, "controllers", false, &Parser::ParseController);
+    ForEach(*top, "events", false, &Parser::ParseEvent);
+    ForEach(*top, "expectations", false, &Parser::ParseExpectation);
+    ParseOutput(top->Get("output"));
+    if (doc_.failed()) return std::nullopt;
+    return std::move(s_);
+  }
+
+ private:
+  // name, seeds, times.
+  void ParseRun(const Map& m) {
+    m.ReadName("name", s_.name, /*allow_dash=*/true);
+    m.Read("description", s_.description);
+    m.Read("seed", s_.seed);
+    if (auto list = m.Get("seeds")) {
+      for (const Value& item : list->AsList().value_or(std::vector<Value>{})) {
+        const std::optional<std::uint64_t> seed = item.AsUint64();
+        if (!seed) return;
+        if (std::find(s_.seeds.begin(), s_.seeds.end(), *seed) != s_.seeds.end()) {
+          item.Fail("seed " + std::to_string(*seed) + " is listed twice");
+          return;
+        }
+        s_.seeds.push_back(*seed);
+      }
+      if (s_.seeds.empty()) list->Fail("seeds must list at least one seed");
+    }
+    m.Read("duration", s_.duration_s, kPositive);
+    m.Read("physics_dt", s_.physics_dt_s, AboveUpTo(0, 0.01));
+    m.Read("metrics_after", s_.metrics_after_s, Range{0, s_.duration_s, false, true});
+  }
+
+  // Absolute, else relative to the scenario's folder, else DataRoot()/worlds.
+  // An absent key means `default_file`.
+  fs::path ResolveFile(const Map& m, std::string_view key, const std::string& what,
+                       const std::string& default_file) {
+    std::string file = default_file;
+    const std::optional<Value> v = m.Get(key);
+    if (v) file = v->AsString().value_or("");
+    if (doc_.failed()) return {};
+    const fs::path p(file);
+    std::vector<fs::path> candidates;
+    if (p.is_absolute()) {
+      candidates = {p};
+    } else {
+      candidates = {base_dir_ / p, DataRoot() / "worlds" / p};
+    }
+    std::string looked;
+    for (fs::path& c : candidates) {
+      c = c.lexically_normal();
+      std::error_code ec;
+      if (!file.empty() && fs::is_regular_file(c, ec)) return c;
+      looked += (looked.empty() ? "" : ", ") + c.string();
+    }
+    const std::string what_failed =
+        what + " file '" + file + "' not found (looked in " + looked + ")";
+    if (v) {
+      v->Fail(what_failed);
+    } else {
+      doc_.Fail(m.self().line(), std::string(key), what_failed);
+    }
+    return {};
+  }
+
+  // Parses every item of list `key` with `parse`; `at_least_one` for required lists.
+  void ForEach(const Map& m, std::string_view key, bool at_least_one,
+               void (Parser::*parse)(const Value&)) {
+    const std::optional<Value> list = m.Get(key);
+    if (!list || doc_.failed()) return;
+    const std::optional<std::vector<Value>> items = list->AsList();
+    if (!items) return;
+    if (at_least_one && items->empty()) list->Fail(std::string(key) + " must not be empty");
+    for (const Value& item : *items) {
+      if (doc_.failed()) return;
+      (this->*parse)(item);
+    }
+  }
+
+  std::vector<sim::Waypoint> ParsePath(const Value& list) {
+    std::vector<sim::Waypoint> path;
+    for (const Value& item : list.AsList().value_or(std::vector<Value>{})) {
+      const std::optional<Map> m = Map::Open(item, {"position", "speed"}, {"position"});
+      if (!m) break;
+      sim::Waypoint wp;
+      m->Read("position", wp.p_world);
+      m->Read("speed", wp.speed_mps, AboveUpTo(0, 30));
+      path.push_back(wp);
+    }
+    return path;
+  }
+
+  void ParseVehicle(const Value& item) {
+    const std::optional<Map> m = Map::Open(
+        item, {"name", "type", "start", "livery", "autopilot", "path"}, {"name", "start"});
+    if (!m) return;
+    VehicleConfig v;
+    v.line = item.line();
+    m->ReadName("name", v.name);
+    if (const VehicleConfig* first = FindVehicle(v.name)) {
+      m->Get("name")->Fail("duplicate vehicle name '" + v.name + "' (first at " +
+                           LineRef(first->line) + ")");
+      return;
+    }
+    m->ReadChoice("type", v.type, {"quadrotor"}, "vehicle type");
+    if (const std::optional<Map> start =
+            Map::Open(*m->Get("start"), {"position", "yaw_deg"}, {"position"})) {
+      start->Read("position", v.start_pos);
+      start->Read("yaw_deg", v.start_yaw_deg, Closed(-360, 360));
+    }
+    m->Read("livery", v.livery_rgb, kUnit);
+    ReadFields(*m, "autopilot", kAutopilotFields, v.autopilot);
+    CheckOptions(*m, "autopilot", v.autopilot.Validate());
+    if (auto path = m->Get("path")) v.path = ParsePath(*path);
+    s_.vehicles.push_back(std::move(v));
+  }
+
+  void ParseActor(const Value& item) {
+    const std::optional<Map> m =
+        Map::Open(item, {"name", "shape", "size", "rgb", "path"}, {"name", "path"});
+    if (!m) return;
+    sim::ActorSpec a;
+    m->ReadName("name", a.name);
+    const bool taken = FindVehicle(a.name) != nullptr ||
+                       std::any_of(s_.actors.begin(), s_.actors.end(),
+                                   [&](const sim::ActorSpec& b) { return b.name == a.name; });
+    if (taken) {
+      m->Get("name")->Fail("name '" + a.name + "' is already used by a vehicle or actor");
+      return;
+    }
+    m->ReadChoice("shape", a.shape, {"box", "sphere", "cylinder", "capsule"}, "actor shape");
+    m->Read("size", a.size, kPositive);
+    m->Read("rgb", a.rgb, kUnit);
+    const Value path = *m->Get("path");
+    const std::optional<std::vector<Value>> points = path.AsList();
+    if (points && points->empty()) path.Fail("path must list at least one point");
+    for (const Value& point : points.value_or(std::vector<Value>{})) {
+      const std::optional<Map> p = Map::Open(point, {"t", "position"}, {"t", "position"});
+      if (!p) return;
+      double t = 0;
+      p->Read("t", t);
+      if (doc_.failed()) return;
+      if (a.times_s.empty() && t != 0) {
+        p->Get("t")->Fail("the first t must be 0, got " + FormatNumber(t));
+      } else if (!a.times_s.empty() && t <= a.times_s.back()) {
+        p->Get("t")->Fail("t must be > the previous t (" + FormatNumber(a.times_s.back()) +
+                          "), got " + FormatNumber(t));
+      }
+      Vec3 pos = Vec3::Zero();
+      p->Read("position", pos);
+      a.times_s.push_back(t);
+      a.positions.push_back(pos);
+    }
+    s_.actors.push_back(std::move(a));
+  }
+
+  void ParseCamera(const Value& item) {
+    const std::optional<Map> m =
+        Map::Open(item,
+                  {"name", "vehicle", "mount", "fovy_deg", "width", "height", "rate_hz", "depth",
+                   "segmentation", "injectors", "perception"},
+                  {"name", "vehicle"});
+    if (!m) return;
+    CameraConfig c;
+    c.line = item.line();
+    m->ReadName("name", c.name);
+    c.vehicle = ReadVehicleRef(*m->Get("vehicle"));
+    if (doc_.failed()) return;
+    if (const CameraConfig* first = FindCamera(c.vehicle, c.name)) {
+      m->Get("name")->Fail("duplicate camera '" + c.name + "' on vehicle '" + c.vehicle +
+                           "' (first at " + LineRef(first->line) + ")");
+      return;
+    }
+    c.mount.name = c.name;
+    if (auto mount = m->Get("mount")) {
+      if (const std::optional<Map> mm = Map::Open(*mount, {"position", "rpy_deg"})) {
+        mm->Read("position", c.mount.pos_body);
+        mm->Read("rpy_deg", c.mount.rpy_deg, Closed(-180, 180));
+      }
+    }
+    m->Read("fovy_deg", c.mount.fovy_deg, Exclusive(1, 179));
+    m->Read("width", c.mount.width, Closed(16, 4096));
+    m->Read("height", c.mount.height, Closed(16, 4096));
+    ReadRate(*m, "rate_hz", c.rate_hz);
+    m->Read("depth", c.depth);
+    m->Read("segmentation", c.segmentation);
+    if (auto injectors = m->Get("injectors")) {
+      const std::optional<std::vector<Value>> list = injectors->AsList();
+      if (list && !list->empty()) {
+        (*list)[0].Fail("injectors are not available yet; leave the list empty");
+      }
+    }
+    if (auto block = m->Get("perception")) c.perception = ParsePerception(*block, c);
+    s_.cameras.push_back(std::move(c));
+  }
+
+  PerceptionConfig ParsePerception(const Value& block, const CameraConfig& camera) {
+    PerceptionConfig p;
+    const std::optional<Map> m =
+        Map::Open(block, {"pipeline", "latency_ms", "target", "detector", "tracker"}, {"target"});
+    if (!m) return p;
+    m->ReadChoice("pipeline", p.pipeline, {"color_blob"}, "perception pipeline");
+    m->Read("latency_ms", p.latency_ms, kNonNegative);
+    p.target = ReadVehicleRef(*m->Get("target"));
+    if (!doc_.failed() && p.target == camera.vehicle) {
+      m->Get("target")->Fail("target must be a vehicle other than the camera's own ('" +
+                             camera.vehicle + "')");
+    }
+    perception::ColorBlobPipelineOptions& o = p.color_blob;
+    ReadFields(*m, "detector", kDetectorFields, o.detector);
+    CheckOptions(*m, "detector", o.detector.Validate());
+    if (auto t = ReadFields(*m, "tracker", kTrackerFields, o.tracker, {kTrackerBoolKey})) {
+      t->Read(kTrackerBoolKey, o.tracker.quad_x_aspect);
+    }
+    CheckOptions(*m, "tracker", o.tracker.Validate());
+    if (!doc_.failed() && !o.Validate().ok()) block.Fail(o.Validate().message());
+    return p;
+  }
+
+  void ParseController(const Value& item) {
+    const std::optional<Map> m = Map::Open(
+        item, {"type", "vehicle", "camera", "rate_hz", "offset", "gains", "limits", "lost"},
+        {"vehicle", "camera"});
+    if (!m) return;
+    ControllerConfig c;
+    c.line = item.line();
+    m->ReadChoice("type", c.type, {"formation"}, "controller type");
+    const Value vehicle = *m->Get("vehicle");
+    c.vehicle = ReadVehicleRef(vehicle);
+    if (doc_.failed()) return;
+    if (const ControllerConfig* other = FindController(c.vehicle)) {
+      vehicle.Fail("vehicle '" + c.vehicle + "' already has a controller (at " +
+                   LineRef(other->line) + ")");
+      return;
+    }
+    if (const VehicleConfig* v = FindVehicle(c.vehicle); !v->path.empty()) {
+      vehicle.Fail("vehicle '" + c.vehicle + "' flies a path (vehicle at " + LineRef(v->line) +
+                   "); a vehicle with a controller must not also have one");
+      return;
+    }
+    const Value camera = *m->Get("camera");
+    c.camera = camera.AsString().value_or("");
+    const CameraConfig* cam = FindCamera(c.vehicle, c.camera);
+    if (!doc_.failed() && !cam) {
+      camera.Fail("camera '" + c.camera + "' is not defined on vehicle '" + c.vehicle + "'" +
+                  SuggestionSuffix(c.camera, Views(CameraNamesOn(c.vehicle))));
+      return;
+    }
+    if (!doc_.failed() && !cam->perception) {
+      camera.Fail("camera '" + c.vehicle + "/" + c.camera + "' has no perception block");
+      return;
+    }
+    ReadRate(*m, "rate_hz", c.rate_hz);
+    m->Read("offset", c.formation.offset_leader_frame);
+    ReadFields(*m, "gains", kGainFields, c.formation);
+    ReadFields(*m, "limits", kLimitFields, c.formation);
+    ReadFields(*m, "lost", kLostFields, c.formation);
+    if (const Status st = c.formation.Validate(); !doc_.failed() && !st.ok()) {
+      item.Fail(st.message());
+    }
+    s_.controllers.push_back(std::move(c));
+  }
+
+  void ParseEvent(const Value& item) {
+    const Keys types = {"path_change", "camera_blackout", "leader_loss"};
+    const std::optional<Value> type_value = item.Peek("type");
+    if (!type_value) {
+      // Reports "not a mapping" or the missing key.
+      Map::Open(item, {"type"}, {"type"});
+      return;
+    }
+    const std::string type = type_value->AsString().value_or("");
+    EventConfig e;
+    e.line = item.line();
+    if (type == "path_change") {
+      e.type = EventConfig::Type::kPathChange;
+      const std::optional<Map> m =
+          Map::Open(item, {"type", "at", "vehicle", "path"}, {"at", "vehicle", "path"});
+      if (!m) return;
+      m->Read("at", e.at_s, Range{0, s_.duration_s, false, true});
+      const Value vehicle = *m->Get("vehicle");
+      e.vehicle = ReadVehicleRef(vehicle);
+      if (!doc_.failed() && FindController(e.vehicle)) {
+        vehicle.Fail("vehicle '" + e.vehicle +
+                     "' is flown by a controller; path_change needs a vehicle that flies a path");
+      }
+      e.path = ParsePath(*m->Get("path"));
+      if (!doc_.failed() && e.path.empty()) m->Get("path")->Fail("path must not be empty");
+    } else if (type == "camera_blackout" || type == "leader_loss") {
+      const bool blackout = type == "camera_blackout";
+      e.type = blackout ? EventConfig::Type::kCameraBlackout : EventConfig::Type::kLeaderLoss;
+      const std::string_view target = blackout ? "camera" : "vehicle";
+      const std::optional<Map> m =
+          Map::Open(item, {"type", target, "from", "to"}, {target, "from", "to"});
+      if (!m) return;
+      if (blackout) {
+        e.camera = ReadCameraRef(*m->Get("camera"));
+      } else {
+        e.vehicle = ReadVehicleRef(*m->Get("vehicle"));
+      }
+      m->Read("from", e.from_s, Range{0, s_.duration_s, false, true});
+      m->Read("to", e.to_s, Closed(0, s_.duration_s));
+      if (!doc_.failed() && e.to_s <= e.from_s) {
+        m->Get("to")->Fail("to must be > from (" + FormatNumber(e.from_s) + "), got " +
+                           FormatNumber(e.to_s));
+      }
+    } else if (!doc_.failed()) {
+      type_value->Fail("unknown event type '" + type + "'" + SuggestionSuffix(type, types));
+    }
+    if (!doc_.failed()) s_.events.push_back(std::move(e));
+  }
+
+  void ParseExpectation(const Value& item) {
+    const std::optional<Map> m = Map::Open(item, {"metric", "min", "max"}, {"metric"});
+    if (!m) return;
+    ExpectationConfig x;
+    x.line = item.line();
+    m->ReadChoice("metric", x.metric, Views(KnownMetrics()), "metric");
+    m->Read("min", x.min);
+    m->Read("max", x.max);
+    if (doc_.failed()) return;
+    if (!x.min && !x.max) {
+      item.Fail("an expectation needs min, max or both");
+    } else if (x.min && x.max && *x.min > *x.max) {
+      m->Get("min")->Fail("min (" + FormatNumber(*x.min) + ") must be <= max (" +
+                          FormatNumber(*x.max) + ")");
+    }
+    s_.expectations.push_back(std::move(x));
+  }
+
+  void ParseOutput(const std::optional<Value>& block) {
+    if (block) {
+      const std::optional<Map> m = Map::Open(*block, {"video", "record_rate_hz", "video_camera"});
+      if (!m) return;
+      m->Read("video", s_.output.video);
+      ReadRate(*m, "record_rate_hz", s_.output.record_rate_hz);
+      if (auto camera = m->Get("video_camera")) s_.output.video_camera = ReadCameraRef(*camera);
+    }
+    if (s_.output.video_camera.empty()) {
+      for (const CameraConfig& c : s_.cameras) {
+        if (c.perception) {
+          s_.output.video_camera = c.vehicle + "/" + c.name;
+          break;
+        }
+      }
+    }
+  }
+
+  // A rate in (0, 1000] Hz that the physics step can sample.
+  void ReadRate(const Map& m, std::string_view key, double& out) {
+    m.Read(key, out, kRate);
+    const double physics_hz = 1.0 / s_.physics_dt_s;
+    if (auto v = m.Get(key); v && !doc_.failed() && out > physics_hz * (1 + 1e-9)) {
+      v->Fail(std::string(key) + " " + FormatNumber(out) + " is faster than the physics rate (" +
+              FormatNumber(physics_hz) + " Hz, physics_dt " + FormatNumber(s_.physics_dt_s) + ")");
+    }
+  }
+
+  // An options struct's own Validate(), reported at its block (or, when the
+  // block is absent, at the mapping that would hold it).
+  void CheckOptions(const Map& parent, std::string_view key, const Status& status) {
+    if (doc_.failed() || status.ok()) return;
+    if (auto block = parent.Get(key)) {
+      block->Fail(status.message());
+    } else {
+      const Value& at = parent.self();
+      doc_.Fail(at.line(), at.path() + "." + std::string(key), status.message());
+    }
+  }
+
+  std::string ReadVehicleRef(const Value& v) {
+    const std::string name = v.AsString().value_or("");
+    if (!doc_.failed() && !FindVehicle(name)) {
+      std::vector<std::string> names;
+      for (const VehicleConfig& x : s_.vehicles) names.push_back(x.name);
+      v.Fail("vehicle '" + name + "' is not defined" + SuggestionSuffix(name, Views(names)));
+    }
+    return name;
+  }
+
+  // "<vehicle>/<camera>".
+  std::string ReadCameraRef(const Value& v) {
+    const std::string ref = v.AsString().value_or("");
+    if (doc_.failed()) return ref;
+    const std::size_t slash = ref.find('/');
+    if (slash != std::string::npos &&
+        FindCamera(ref.substr(0, slash), ref.substr(slash + 1)) != nullptr) {
+      return ref;
+    }
+    std::vector<std::string> names;
+    for (const CameraConfig& c : s_.cameras) names.push_back(c.vehicle + "/" + c.name);
+    v.Fail("camera '" + ref + "' is not defined (cameras are named '<vehicle>/<camera>')" +
+           SuggestionSuffix(ref, Views(names)));
+    return ref;
+  }
+
+  const VehicleConfig* FindVehicle(const std::string& name) const {
+    for (const VehicleConfig& v : s_.vehicles) {
+      if (v.name == name) return &v;
+    }
+    return nullptr;
+  }
+  const CameraConfig* FindCamera(const std::string& vehicle, const std::string& name) const {
+    for (const CameraConfig& c : s_.cameras) {
+      if (c.vehicle == vehicle && c.name == name) return &c;
+    }
+    return nullptr;
+  }
+  std::vector<std::string> CameraNamesOn(const std::string& vehicle) const {
+    std::vector<std::string> names;
+    for (const CameraConfig& c : s_.cameras) {
+      if (c.vehicle == vehicle) names.push_back(c.name);
+    }
+    return names;
+  }
+  const ControllerConfig* FindController(const std::string& vehicle) const {
+    for (const ControllerConfig& c : s_.controllers) {
+      if (c.vehicle == vehicle) return &c;
+    }
+    return nullptr;
+  }
+
+  Document& doc_;
+  fs::path base_dir_;
+  Scenario s_;
+};
+
+Status Error(const std::string& file, int line, const std::string& what) {
+  return Status::Error(InputErrorMessage(file, line, "", what));
+}
+
+}  // namespace
+
+const std::vector<std::string>& KnownMetrics() {
+  static const std::vector<std::string> kMetrics = {
+      "formation_error_rms",   "formation_error_max",   "longest_lost_s",
+      "time_lost_s",           "time_tracked_fraction", "range_error_rms",
+      "bearing_error_rms_deg", "final_formation_error"};
+  return kMetrics;
+}
+
+fs::path DataRoot() {
+  if (const char* dir = std::getenv("UAVTB_DATA_DIR"); dir != nullptr && *dir != '\0') {
+    return fs::path(dir);
+  }
+  return fs::path(UAVTB_SOURCE_DIR);
+}
+
+StatusOr<Scenario> LoadScenarioText(const std::string& yaml, const std::string& source_name,
+                                    const fs::path& base_dir) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(yaml);
+  } catch (const YAML::ParserException& e) {
+    return Error(source_name, e.mark.line + 1, "not valid YAML: " + e.msg);
+  }
+  if (docs.empty() || docs[0].IsNull())
+    return Error(source_name, 0, "not a YAML mapping (the file is empty)");
+  if (docs.size() > 1) {
+    return Error(source_name, docs[1].Mark().line + 1, "more than one YAML document");
+  }
+  const YAML::Node& root = docs[0];
+  if (!root.IsMap()) {
+    return Error(
+        source_name, root.Mark().line + 1,
+        std::string("not a YAML mapping (got a ") + (root.IsSequence() ? "list" : "scalar") + ")");
+  }
+  Document doc(source_name);
+  std::error_code ec;
+  fs::path base = fs::absolute(base_dir.empty() ? fs::path(".") : base_dir, ec).lexically_normal();
+  std::optional<Scenario> s;
+  try {
+    s = Parser(doc, base).Parse(Value(doc, root, "", root.Mark().line + 1));
+  } catch (const YAML::Exception& e) {
+    doc.Fail(e.mark.line + 1, "", e.msg);
+  }
+  if (!s) return doc.status();
+  s->source = source_name;
+  return std::move(*s);
+}
+
+StatusOr<Scenario> LoadScenarioFile(const fs::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Error(name, 0, "scenario file not found");
+  if (!fs::is_regular_file(path, ec)) return Error(name, 0, "not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) return Error(name, 0, "cannot read the scenario file");
+  StatusOr<Scenario> s = LoadScenarioText(text.str(), name, path.parent_path());
+  if (s.ok()) s->source = path;
+  return s;
+}
+
+const std::string& DefaultScenarioText() {
+  static const std::string kText(kDefaultScenarioYaml);
+  return kText;
+}
+
+StatusOr<Scenario> LoadDefaultScenario() {
+  return LoadScenarioText(DefaultScenarioText(), kDefaultSourceName, DataRoot() / "scenarios");
+}
+
+}  // namespace uavtb::scenarios

@@ -1,0 +1,300 @@
+#include "uavtb/sim/world.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "mjcf_composer.h"
+#include "uavtb/core/frames.h"
+#include "uavtb/core/log.h"
+
+namespace uavtb::sim {
+namespace {
+
+constexpr char kScenarioFileName[] = "scenario.xml";
+
+std::atomic<int> g_mujoco_warnings{0};
+
+void OnMujocoWarning(const char* message) {
+  g_mujoco_warnings.fetch_add(1);
+  Log(LogLevel::kWarning, std::string("MuJoCo: ") + message);
+}
+
+// mju_user_warning is one process-wide hook; install it once.
+void InstallWarningHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = &OnMujocoWarning; });
+}
+
+// mj_loadXML reports compiler warnings through its error buffer while still
+// returning a model; they count as warnings like any other.
+void ReportLoadWarning(const char* text) {
+  if (text[0] != '\0') OnMujocoWarning(text);
+}
+
+std::string Trimmed(const char* text) {
+  std::string s(text);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+// Compiles the base world on its own so that its errors point into its file.
+Status CheckWorldFile(const std::filesystem::path& world_file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(world_file, ec)) {
+    return Status::Error(world_file.string() + ": file not found");
+  }
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(world_file.c_str(), nullptr, error, sizeof error);
+  if (m == nullptr) return Status::Error(world_file.string() + ": " + Trimmed(error));
+  ReportLoadWarning(error);
+  mj_deleteModel(m);
+  return Status::Ok();
+}
+
+// Loads MJCF text through an in-memory file, as MuJoCo 2.2.2 has no
+// load-from-string call.
+StatusOr<mjModel*> LoadFromString(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB of name tables: not on the stack
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kScenarioFileName, static_cast<int>(xml.size())) != 0) {
+    return Status::Error("cannot create the in-memory scenario file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), kScenarioFileName);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(kScenarioFileName, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) return Status::Error(Trimmed(error));
+  ReportLoadWarning(error);
+  return m;
+}
+
+// MuJoCo 2.2.2 keeps the activations of stateful actuators (ours: the motor
+// filters) at the end of act[], in actuator order, after the stateless ones.
+int ActIndex(const mjModel* m, int actuator_id) { return actuator_id - (m->nu - m->na); }
+
+Vec3 Lerp(const ActorSpec& a, double t_s) {
+  if (t_s <= a.times_s.front()) return a.positions.front();
+  if (t_s >= a.times_s.back()) return a.positions.back();
+  const auto upper = std::upper_bound(a.times_s.begin(), a.times_s.end(), t_s);
+  const size_t k = static_cast<size_t>(upper - a.times_s.begin()) - 1;
+  const double u = (t_s - a.times_s[k]) / (a.times_s[k + 1] - a.times_s[k]);
+  return a.positions[k] + u * (a.positions[k + 1] - a.positions[k]);
+}
+
+}  // namespace
+
+void MjModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void MjDataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+int MujocoWarningCount() { return g_mujoco_warnings.load(); }
+
+Mat3 CameraMountRotation(const Vec3& rpy_deg) {
+  return (Eigen::AngleAxisd(DegToRad(rpy_deg.z()), Vec3::UnitZ()) *
+          Eigen::AngleAxisd(-DegToRad(rpy_deg.y()), Vec3::UnitY()) *
+          Eigen::AngleAxisd(DegToRad(rpy_deg.x()), Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+Quat CameraQuatInBody(const Vec3& rpy_deg) {
+  Mat3 R_mount_mjcam;
+  R_mount_mjcam.col(0) = -Vec3::UnitY();  // image right
+  R_mount_mjcam.col(1) = Vec3::UnitZ();   // image up
+  R_mount_mjcam.col(2) = -Vec3::UnitX();  // MuJoCo cameras look along their -z
+  return Quat(CameraMountRotation(rpy_deg) * R_mount_mjcam).normalized();
+}
+
+StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
+  InstallWarningHandler();
+  if (Status s = internal::ValidateWorldSpec(spec); !s.ok()) return s;
+  const Tick timestep = FromSeconds(spec.timestep_s);
+  if (timestep <= 0 || std::abs(ToSeconds(timestep) - spec.timestep_s) > 1e-12) {
+    return Status::Error("timestep_s must be a whole number of microseconds");
+  }
+  if (Status s = CheckWorldFile(spec.world_file); !s.ok()) return s;
+  StatusOr<std::string> world_xml = internal::ReadTextFile(spec.world_file);
+  if (!world_xml.ok()) return world_xml.status();
+  StatusOr<std::string> template_xml = internal::ReadTextFile(spec.vehicle_template);
+  if (!template_xml.ok()) return template_xml.status();
+  StatusOr<std::string> mjcf =
+      internal::ComposeScenario(spec, world_xml.value(), template_xml.value());
+  if (!mjcf.ok()) return mjcf.status();
+
+  StatusOr<mjModel*> model = LoadFromString(mjcf.value());
+  if (!model.ok()) {
+    // The world compiled alone, so the fault is in the template or the spec.
+    return Status::Error("composed scenario (world " + spec.world_file.string() + ", template " +
+                         spec.vehicle_template.string() + "): " + model.status().message());
+  }
+  std::unique_ptr<World> world(new World());
+  world->spec_ = spec;
+  world->mjcf_ = std::move(mjcf).value();
+  world->model_.reset(model.value());
+  world->data_.reset(mj_makeData(world->model_.get()));
+  world->timestep_ = timestep;
+  if (Status s = world->Bind(); !s.ok()) return s;
+
+  // Spawn every vehicle in trimmed hover (rotor thrust = weight / 4), so an
+  // airborne start does not drop while the motors spin up. On the ground the
+  // extra thrust is below the weight, so it cannot lift the vehicle.
+  mjModel* m = world->model_.get();
+  mjData* d = world->data_.get();
+  for (const VehicleHandles& h : world->handles_) {
+    const double hover_n = m->body_subtreemass[h.body_id] * -m->opt.gravity[2] / 4.0;
+    for (int id : h.actuator_ids) {
+      const double thrust_n = std::clamp(hover_n, 0.0, m->actuator_ctrlrange[2 * id + 1]);
+      d->ctrl[id] = thrust_n;
+      d->act[ActIndex(m, id)] = thrust_n;
+    }
+  }
+  world->MoveActors(0.0);
+  mj_forward(m, d);
+  return world;
+}
+
+Status World::Bind() {
+  const mjModel* m = model_.get();
+  objects_.clear();
+  handles_.clear();
+  actor_mocap_ids_.clear();
+  for (const VehicleSpec& v : spec_.vehicles) {
+    VehicleHandles h;
+    h.body_id = mj_name2id(m, mjOBJ_BODY, (v.name + "/base").c_str());
+    const int joint = mj_name2id(m, mjOBJ_JOINT, (v.name + "/root").c_str());
+    if (h.body_id < 0 || joint < 0 || m->jnt_type[joint] != mjJNT_FREE) {
+      return Status::Error(spec_.vehicle_template.string() +
+                           ": the template needs a body '{{name}}/base' with a free joint "
+                           "'{{name}}/root'");
+    }
+    h.qpos_adr = m->jnt_qposadr[joint];
+    h.qvel_adr = m->jnt_dofadr[joint];
+    for (int i = 0; i < 4; ++i) {
+      const std::string name = v.name + "/motor" + std::to_string(i);
+      h.actuator_ids[i] = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+      if (h.actuator_ids[i] < 0) {
+        return Status::Error(spec_.vehicle_template.string() + ": no actuator '" + name + "'");
+      }
+    }
+    handles_.push_back(h);
+    objects_.push_back({static_cast<int>(objects_.size()) + 1, v.name, "vehicle", h.body_id, {}});
+  }
+  for (const ActorSpec& a : spec_.actors) {
+    const int body = mj_name2id(m, mjOBJ_BODY, a.name.c_str());
+    actor_mocap_ids_.push_back(m->body_mocapid[body]);
+    objects_.push_back({static_cast<int>(objects_.size()) + 1, a.name, "actor", body, {}});
+  }
+  // Every geom whose body lies in the object's subtree (body 0 is the world).
+  for (int g = 0; g < m->ngeom; ++g) {
+    for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
+      const auto owner = std::find_if(objects_.begin(), objects_.end(),
+                                      [b](const ObjectInfo& o) { return o.body_id == b; });
+      if (owner != objects_.end()) {
+        owner->geom_ids.push_back(g);
+        break;
+      }
+    }
+  }
+  visible_.assign(objects_.size(), true);
+  return Status::Ok();
+}
+
+void World::Step() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  ApplyDrag();
+  mj_step(m, d);
+  time_ += timestep_;
+  MoveActors(ToSeconds(time_));
+  // mj_step leaves body poses at the start of the step; bring them (and the
+  // cameras) to the new state so renders and labels refer to time().
+  mj_kinematics(m, d);
+  mj_camlight(m, d);
+}
+
+void World::ApplyDrag() {
+  mjData* d = data_.get();
+  for (size_t v = 0; v < handles_.size(); ++v) {
+    const VehicleHandles& h = handles_[v];
+    const QuadrotorParams& p = spec_.vehicles[v].params;
+    const Vec3 v_world(d->qvel[h.qvel_adr], d->qvel[h.qvel_adr + 1], d->qvel[h.qvel_adr + 2]);
+    // Still air: linear (skin friction) plus quadratic (form) drag. Applied at
+    // the centre of mass, so it adds no torque.
+    const Vec3 f_world = -p.drag_linear * v_world - p.drag_quadratic * v_world.norm() * v_world;
+    mjtNum* xfrc = d->xfrc_applied + 6 * h.body_id;
+    for (int i = 0; i < 3; ++i) {
+      xfrc[i] = f_world[i];
+      xfrc[3 + i] = 0.0;
+    }
+  }
+}
+
+void World::MoveActors(double t_s) {
+  mjData* d = data_.get();
+  for (size_t a = 0; a < spec_.actors.size(); ++a) {
+    const Vec3 p_world = Lerp(spec_.actors[a], t_s);
+    mjtNum* pos = d->mocap_pos + 3 * actor_mocap_ids_[a];
+    for (int i = 0; i < 3; ++i) pos[i] = p_world[i];
+  }
+}
+
+int World::VehicleIndex(const std::string& name) const {
+  for (size_t v = 0; v < spec_.vehicles.size(); ++v) {
+    if (spec_.vehicles[v].name == name) return static_cast<int>(v);
+  }
+  return -1;
+}
+
+VehicleState World::EgoState(int v) const {
+  const VehicleHandles& h = handles_[v];
+  const mjtNum* qpos = data_->qpos + h.qpos_adr;
+  const mjtNum* qvel = data_->qvel + h.qvel_adr;
+  VehicleState s;
+  s.stamp = time_;
+  s.p_world = Vec3(qpos[0], qpos[1], qpos[2]);
+  s.q_world_body = Quat(qpos[3], qpos[4], qpos[5], qpos[6]).normalized();
+  // Free joint velocities: linear part in the world frame, angular part in the
+  // body frame (what a body-fixed gyro reads); world_test checks both.
+  s.v_world = Vec3(qvel[0], qvel[1], qvel[2]);
+  s.w_body = Vec3(qvel[3], qvel[4], qvel[5]);
+  return s;
+}
+
+void World::SetMotorCommands(int v, const std::array<double, 4>& thrust_n) {
+  const mjModel* m = model_.get();
+  for (int i = 0; i < 4; ++i) {
+    const int id = handles_[v].actuator_ids[i];
+    const double t = std::isfinite(thrust_n[i]) ? thrust_n[i] : 0.0;
+    data_->ctrl[id] = std::clamp(t, m->actuator_ctrlrange[2 * id], m->actuator_ctrlrange[2 * id + 1]);
+  }
+}
+
+void World::SetVisible(int label_id, bool visible) {
+  if (label_id >= 1 && label_id <= static_cast<int>(visible_.size())) {
+    visible_[label_id - 1] = visible;
+  }
+}
+
+bool World::visible(int label_id) const {
+  return label_id >= 1 && label_id <= static_cast<int>(visible_.size()) && visible_[label_id - 1];
+}
+
+int World::CameraId(const std::string& vehicle, const std::string& camera) const {
+  return mj_name2id(model_.get(), mjOBJ_CAMERA, (vehicle + "/" + camera).c_str());
+}
+
+Vec3 World::ObjectPosition(int label_id) const {
+  const mjtNum* x = data_->xpos + 3 * objects_[label_id - 1].body_id;
+  return Vec3(x[0], x[1], x[2]);
+}
+
+Quat World::ObjectOrientation(int label_id) const {
+  const mjtNum* q = data_->xquat + 4 * objects_[label_id - 1].body_id;
+  return Quat(q[0], q[1], q[2], q[3]);
+}
+
+}  // namespace uavtb::sim

@@ -1,1 +1,7 @@
-# Loader/validator tests (scenario_loader_test) and runner/scenario tests (scenario_run_test).
+# Loader/validator tests (scenario_loader_test) and runner/scenario tests.
+uavtb_add_test(scenario_loader_test SOURCES loader_test.cc LIBS uavtb_scenarios LABELS unit)
+uavtb_add_test(scheduler_test SOURCES scheduler_test.cc LIBS uavtb_scenarios LABELS unit)
+uavtb_add_test(scenario_run_test SOURCES run_test.cc LIBS uavtb_scenarios LABELS scenario)
+uavtb_add_test(cli_test SOURCES cli_test.cc LIBS uavtb_core LABELS cli)
+target_compile_definitions(cli_test PRIVATE UAVTB_CLI="$<TARGET_FILE:uavtb>")
+add_dependencies(cli_test uavtb)

@@ -6,6 +6,7 @@
 // a blacked-out camera) costs one colour conversion, one threshold and one
 // pixel count.
 #include <algorithm>
+#include <array>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ int FindRoot(std::vector<int>& parent, int i) {
   return i;
 }
 
+// A thin horizontal feature (a rotor disc seen nearly edge-on, ~1 px tall)
+// that straddles two rows is at most half covered in each; a column counts
+// when two vertically adjacent pixels together reach this coverage.
+constexpr double kPairAlpha = 0.75;
+
 struct Blob {
   cv::Rect box;       // pixel-index bounds (cv::Rect convention)
   double area_px = 0;
@@ -69,13 +75,22 @@ class ColorBlobDetector final : public Detector {
     cv::Rect roi = cv::boundingRect(mask_);
     roi = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad) &
           cv::Rect(0, 0, mask_.cols, mask_.rows);
-    cv::Mat mask_roi = mask_(roi);
-    if (!kernel_.empty()) cv::morphologyEx(mask_roi, mask_roi, cv::MORPH_CLOSE, kernel_);
+    closed_.create(mask_.size(), CV_8UC1);
+    closed_.setTo(0);
+    cv::Mat closed_roi = closed_(roi);
+    if (kernel_.empty()) {
+      mask_(roi).copyTo(closed_roi);
+    } else {
+      cv::morphologyEx(mask_(roi), closed_roi, cv::MORPH_CLOSE, kernel_);
+    }
 
-    const int n = cv::connectedComponentsWithStats(mask_roi, labels_, stats_, centroids_, 8,
+    const int n = cv::connectedComponentsWithStats(closed_roi, labels_, stats_, centroids_, 8,
                                                    CV_32S);
-    std::vector<Blob> blobs = Components(n, roi.tl());
-    return MergeAndScore(blobs);
+    Detections dets = MergeAndScore(Components(n, roi.tl()));
+    if (opt_.unmix_edges) {
+      for (Detection& d : dets) d.box = cv::Rect2d(UnmixedBox(frame.image, cv::Rect(d.box)));
+    }
+    return dets;
   }
 
  private:
@@ -148,10 +163,104 @@ class ColorBlobDetector final : public Detector {
     return out;
   }
 
+  // Box of the pixels at least half covered by the target, found by linear
+  // unmixing: an anti-aliased edge pixel is p = a * fg + (1 - a) * bg, so
+  // a = (p - bg).(fg - bg) / |fg - bg|^2. bg is the median colour of a ring
+  // two pixels outside the box, fg the mean of the thresholded pixels farthest
+  // from bg. Unlike the HSV threshold, whose effective coverage cut depends
+  // on the background (~0.65 on blue sky), the a >= 0.5 cut puts a straight
+  // edge where it is, so the box width is unbiased on any locally uniform
+  // background. Only pixels touching the closed mask can join.
+  cv::Rect UnmixedBox(const cv::Mat& bgr, const cv::Rect& box) const {
+    const cv::Rect frame_rect(0, 0, bgr.cols, bgr.rows);
+    const cv::Rect ring(box.x - 2, box.y - 2, box.width + 4, box.height + 4);
+    if ((ring & frame_rect) != ring) return box;  // at the border: no clean background
+    std::array<std::vector<int>, 3> bg_samples;
+    auto sample = [&](int x, int y) {
+      if (mask_.at<uchar>(y, x)) return;
+      const cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
+      for (int k = 0; k < 3; ++k) bg_samples[k].push_back(p[k]);
+    };
+    for (int x = ring.x; x < ring.br().x; ++x) {
+      sample(x, ring.y);
+      sample(x, ring.br().y - 1);
+    }
+    for (int y = ring.y + 1; y < ring.br().y - 1; ++y) {
+      sample(ring.x, y);
+      sample(ring.br().x - 1, y);
+    }
+    if (bg_samples[0].size() < 8) return box;
+    cv::Vec3d bg;
+    for (int k = 0; k < 3; ++k) {
+      auto mid = bg_samples[k].begin() + bg_samples[k].size() / 2;
+      std::nth_element(bg_samples[k].begin(), mid, bg_samples[k].end());
+      bg[k] = *mid;
+    }
+
+    double max_dist2 = 0;
+    for (int y = box.y; y < box.br().y; ++y) {
+      for (int x = box.x; x < box.br().x; ++x) {
+        if (mask_.at<uchar>(y, x)) max_dist2 = std::max(max_dist2, Dist2(bgr, x, y, bg));
+      }
+    }
+    cv::Vec3d fg(0, 0, 0);
+    int n_fg = 0;
+    for (int y = box.y; y < box.br().y; ++y) {
+      for (int x = box.x; x < box.br().x; ++x) {
+        if (mask_.at<uchar>(y, x) && Dist2(bgr, x, y, bg) >= 0.81 * max_dist2) {
+          fg += cv::Vec3d(bgr.at<cv::Vec3b>(y, x));
+          ++n_fg;
+        }
+      }
+    }
+    fg /= n_fg;
+    const cv::Vec3d fg_bg = fg - bg;
+    const double contrast2 = fg_bg.dot(fg_bg);
+    if (contrast2 < 40.0 * 40.0) return box;  // target colour too close to its background
+
+    auto alpha = [&](int x, int y) {
+      if (!TouchesMask(x, y)) return 0.0;
+      const double a = (cv::Vec3d(bgr.at<cv::Vec3b>(y, x)) - bg).dot(fg_bg) / contrast2;
+      return std::clamp(a, 0.0, 1.0);
+    };
+    int x0 = box.x, y0 = box.y, x1 = box.br().x - 1, y1 = box.br().y - 1;
+    for (int x = ring.x + 1; x < ring.br().x - 1; ++x) {
+      double prev = 0;
+      for (int y = ring.y + 1; y < ring.br().y - 1; ++y) {
+        const double a = alpha(x, y);
+        if (a >= 0.5) {
+          y0 = std::min(y0, y);
+          y1 = std::max(y1, y);
+        }
+        if (a >= 0.5 || a + prev >= kPairAlpha) {
+          x0 = std::min(x0, x);
+          x1 = std::max(x1, x);
+        }
+        prev = a;
+      }
+    }
+    return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  }
+
+  static double Dist2(const cv::Mat& bgr, int x, int y, const cv::Vec3d& bg) {
+    const cv::Vec3d d = cv::Vec3d(bgr.at<cv::Vec3b>(y, x)) - bg;
+    return d.dot(d);
+  }
+
+  // The pixel or one of its 8 neighbours is in the closed mask (callers stay
+  // one pixel inside the frame).
+  bool TouchesMask(int x, int y) const {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const uchar* row = closed_.ptr<uchar>(y + dy);
+      if (row[x - 1] || row[x] || row[x + 1]) return true;
+    }
+    return false;
+  }
+
   ColorBlobOptions opt_;
   cv::Mat kernel_;
   // Buffers reused across frames (no allocation in steady state).
-  cv::Mat hsv_, mask_, labels_, stats_, centroids_;
+  cv::Mat hsv_, mask_, closed_, labels_, stats_, centroids_;
 };
 
 }  // namespace

@@ -1,12 +1,20 @@
 // Formation controller: keeps the follower at an offset expressed in the
 // estimated leader's heading frame, from estimates alone (no ground truth).
 //
+//   p_leader = p_est + v_est * (now - stamp)   (estimate brought to `now`)
 //   p_des = p_leader + Rz(heading_leader) * offset
 //   v_cmd = kff * v_leader + kp * e + ki * ∫e + kd * de/dt,  e = p_des - p_follower
+//   de/dt ≈ v_leader - v_follower (the heading-rate term of dp_des/dt is
+//           neglected; no differentiation of the noisy estimate)
 //   yaw_cmd = bearing from follower to the estimated leader (keeps it in view)
 //
-// Lost behaviour (declared): when the track is lost, hold the last velocity
-// command for `lost_hold_s`, then hover (zero velocity, yaw held).
+// Modes: following while the leader is tracked; coasting on the tracker's
+// prediction (the integrator is frozen: no new information); lost behaviour
+// (declared): when the track is lost, hold the last velocity command for
+// `lost_hold_s`, then hover (zero velocity, yaw held). If no command was ever
+// issued, the lost behaviour is hover at the current yaw straight away.
+// Anti-windup: the integral is clamped to `integrator_limit` of action per
+// axis and is not integrated while the command it feeds is saturated.
 #pragma once
 
 #include "uavtb/core/status.h"
@@ -23,6 +31,9 @@ struct FormationOptions {
   double max_speed = 12.0;        // m/s, horizontal
   double max_climb = 3.0;         // m/s
   double lost_hold_s = 2.0;
+  // The estimate is at most this far extrapolated to `now` (it is held
+  // between frames and arrives after the pipeline's latency).
+  double max_extrapolation_s = 0.5;
   Status Validate() const;
 };
 
@@ -45,11 +56,12 @@ struct VelocityCommand {
 
 // Controller state, owned by the runner (STYLE.md: Drake habit).
 struct FormationState {
-  Vec3 integral = Vec3::Zero();
-  Vec3 prev_error = Vec3::Zero();
+  Vec3 integral = Vec3::Zero();    // ∫e dt, m·s
+  Vec3 prev_error = Vec3::Zero();  // error of the last following/coasting command
   bool has_prev = false;
-  Tick lost_since = -1;
-  VelocityCommand last;
+  Tick lost_since = -1;            // first tick the track was seen lost; -1 when not lost
+  VelocityCommand last;            // last following/coasting command (held when lost)
+  bool has_last = false;
 };
 
 VelocityCommand ComputeFormation(const FormationOptions& options, const FormationInput& input,

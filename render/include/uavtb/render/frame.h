@@ -28,8 +28,12 @@ struct ObjectLabel {
   bool in_view = false;        // at least one visible pixel
   cv::Rect box;                // tight box over the visible pixels
   int visible_px = 0;          // pixels of this object in the segmentation
-  int unoccluded_px = 0;       // pixels it would cover with nothing in front
-  double visible_fraction = 0; // visible_px / unoccluded_px (0 when not in view)
+  // Pixels it would cover with nothing in front (every other geom, ground
+  // included, removed). Rendered only for objects with a visible pixel or
+  // whose origin projects into the image, and only with
+  // RenderRequest::visibility; 0 otherwise and for hidden objects.
+  int unoccluded_px = 0;
+  double visible_fraction = 0; // visible_px / unoccluded_px (0 when unoccluded_px is 0)
   double range_m = 0;          // camera centre to object origin
   double azimuth_rad = 0;      // atan2(x_cam, z_cam): positive right
   double elevation_rad = 0;    // atan2(-y_cam, hypot(x_cam, z_cam)): positive up
@@ -38,9 +42,13 @@ struct ObjectLabel {
 };
 
 struct GroundTruth {
-  cv::Mat depth_m;    // CV_32FC1 metres along the optical axis; empty unless asked
+  // CV_32FC1 metres along the optical axis (z_cam), far plane where nothing
+  // was drawn; empty unless asked.
+  cv::Mat depth_m;
   cv::Mat object_id;  // CV_16UC1 label_id per pixel, 0 = background; empty unless asked
-  std::vector<ObjectLabel> labels;  // every object whose projection may be in view
+  // Every vehicle and actor except the vehicle carrying the camera, in
+  // sim::World::objects() order; in_view says whether it shows.
+  std::vector<ObjectLabel> labels;
 };
 
 }  // namespace uavtb::render

@@ -1,6 +1,11 @@
 // Renderer: the only user of mjv_/mjr_ (ARCHITECTURE.md). One OSMesa context
 // per process, an off-screen buffer sized to the largest camera (the MJCF's
 // <visual><global offwidth offheight>).
+//
+// Per frame: one scene update, one colour pass (depth read back with it), one
+// segmentation pass when segmentation or labels are asked for, and one more
+// segmentation pass per object that may be in view when visibility is asked
+// for. RenderTimings says where the time went.
 #pragma once
 
 #include <memory>
@@ -16,21 +21,36 @@ struct RenderRequest {
   bool depth = false;         // linearised depth in metres
   bool segmentation = false;  // object id per pixel
   bool labels = true;         // ground-truth labels (needs a segmentation render)
-  bool visibility = true;     // unoccluded pixel counts (one extra render per object in view)
+  bool visibility = true;     // unoccluded pixel counts (one extra render per object in view);
+                              // off: unoccluded_px and visible_fraction stay 0
 };
 
 struct RenderTimings {  // milliseconds of the last Render call
-  double scene_ms = 0, rgb_ms = 0, depth_ms = 0, segmentation_ms = 0, labels_ms = 0;
+  double scene_ms = 0;         // mjv_updateScene and removing hidden objects
+  double rgb_ms = 0;           // colour pass: draw, read-back (depth with it), flip + BGR
+  double depth_ms = 0;         // depth linearisation + flip
+  double segmentation_ms = 0;  // segmentation pass: draw, read-back, decode
+  double labels_ms = 0;        // poses, boxes and the unoccluded passes
+  // Totals over every pass above, to see where the time goes.
+  double gl_draw_ms = 0;       // mjr_render + glFinish (llvmpipe rasterises here)
+  double gl_read_ms = 0;       // mjr_readPixels (multisample resolve + copy to memory)
+  int unoccluded_passes = 0;   // extra segmentation renders for ObjectLabel::unoccluded_px
+  int drawn_geoms = 0;         // geoms in the scene after hiding and frustum culling
 };
 
 class Renderer {
  public:
-  // Creates the process's OSMesa context (fails if one exists already).
+  // Uploads the world's model to the process's OSMesa context (created on
+  // first use and shared by every Renderer). Fails if OSMesa is unavailable.
+  // The renderer is bound to this world's model; the world must outlive it.
   static StatusOr<std::unique_ptr<Renderer>> Create(const sim::World& world);
   ~Renderer();
 
   // Renders camera `camera` ("<vehicle>/<camera>") of the world's current state.
-  // The Frame's stamp is world.time().
+  // The Frame's stamp is world.time(). Objects with world.visible() false
+  // vanish from the image, depth and segmentation. With truth == nullptr only
+  // the image is rendered. Fails (nothing rendered) for an unknown camera, a
+  // camera larger than the off-screen buffer, or another world's model.
   StatusOr<Frame> Render(const sim::World& world, const std::string& camera,
                          const RenderRequest& request, GroundTruth* truth);
 

@@ -6,18 +6,23 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "uavtb/core/status.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
 
+// The metric names an expectation may name (docs/scenarios.md, Metrics); the
+// runner computes each of them.
+const std::vector<std::string>& KnownMetrics();
+
 // Where worlds/ and scenarios/ live: $UAVTB_DATA_DIR if set, else the source tree.
 std::filesystem::path DataRoot();
 
 // Loads and validates a scenario file. Relative file references (world,
 // vehicle template) resolve against the scenario file's folder first, then
-// against DataRoot()/worlds.
+// against DataRoot()/worlds; the resolved paths are absolute.
 StatusOr<Scenario> LoadScenarioFile(const std::filesystem::path& path);
 
 // Same, from text; `source_name` is used in messages and `base_dir` for paths.

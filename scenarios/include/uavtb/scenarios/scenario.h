@@ -87,6 +87,7 @@ struct OutputConfig {
 struct Scenario {
   std::filesystem::path source;  // the file it came from ("<default>" if compiled in)
   std::string name;
+  std::string description;  // free text, for people (optional)
   std::uint64_t seed = 1;
   std::vector<std::uint64_t> seeds;  // optional list for regression runs
   double duration_s = 60.0;

@@ -5,6 +5,18 @@
 // It reads only the vehicle's own state (ego state). Two setpoint kinds:
 // a waypoint path flown at a cruise speed (leaders, traffic), and velocity +
 // yaw setpoints (what formation controllers command).
+//
+// Loops and units:
+//   position P:      v_sp = kp_pos (p_sp - p)                         [1/s]
+//   velocity PID:    a_sp = kp e_v + ki ∫e_v - kd dv/dt + a_drag(v_sp) [1/s, 1/s², -]
+//                    (a_drag: the nominal drag of QuadrotorParams at the setpoint
+//                    velocity, fed forward so the integrator only trims)
+//   thrust vector:   F = m (a_sp + g z), tilt limited, yaw from the setpoint
+//   attitude P:      reduced attitude first (tilt error, kp_att_rp), then yaw
+//                    about the thrust axis (kp_att_yaw)                [1/s]
+//   body-rate PID:   alpha_sp = kp e_w + ki ∫e_w - kd dw/dt            [1/s, 1/s², -]
+//                    torque = I alpha_sp + w x I w with the nominal inertia
+//   mixer:           MixQuadX
 #pragma once
 
 #include <array>
@@ -21,19 +33,24 @@ struct AutopilotOptions {
   double kp_pos = 1.0;
   double max_speed_xy = 12.0, max_speed_z = 3.0;  // m/s
   // Velocity loop (PID) -> acceleration setpoint.
-  double kp_vel_xy = 2.5, ki_vel_xy = 0.4, kd_vel_xy = 0.05;
-  double kp_vel_z = 4.0, ki_vel_z = 1.0, kd_vel_z = 0.0;
+  double kp_vel_xy = 3.0, ki_vel_xy = 1.0, kd_vel_xy = 0.0;
+  double kp_vel_z = 5.0, ki_vel_z = 2.0, kd_vel_z = 0.0;
   double max_accel_xy = 6.0;       // m/s^2
+  double max_accel_z = 4.0;        // m/s^2, up and down
   double max_tilt_deg = 35.0;
   double integrator_limit = 3.0;   // m/s^2 of integral action (anti-windup)
+  bool drag_feedforward = true;    // feed the nominal drag at v_sp forward
   // Attitude loop (P on quaternion error) -> body rate setpoint.
-  double kp_att_rp = 7.0, kp_att_yaw = 3.0;
+  double kp_att_rp = 6.0, kp_att_yaw = 3.0;
   double max_rate_rp = 4.0, max_rate_yaw = 2.0;  // rad/s
-  // Body rate loop (PID) -> angular acceleration -> torque.
-  double kp_rate_rp = 0.15, ki_rate_rp = 0.05, kd_rate_rp = 0.003;
-  double kp_rate_yaw = 0.3, ki_rate_yaw = 0.05;
+  // Body rate loop (PID) -> angular acceleration -> torque (nominal inertia).
+  double kp_rate_rp = 18.0, ki_rate_rp = 10.0, kd_rate_rp = 0.1;
+  double kp_rate_yaw = 8.0, ki_rate_yaw = 4.0;
+  double rate_integrator_limit = 5.0;  // rad/s^2 of integral action
   // Waypoint following.
   double acceptance_radius_m = 2.0;
+  double lookahead_s = 1.0;            // carrot distance = cruise speed * lookahead_s
+  double path_yaw_rate = 0.8;          // rad/s, heading change rate along the path
 
   Status Validate() const;
 };
@@ -47,7 +64,8 @@ class Autopilot {
  public:
   Autopilot(const QuadrotorParams& params, const AutopilotOptions& options);
 
-  // Fly the path; the vehicle heads along each leg (yaw follows the path).
+  // Fly the path from wherever the vehicle is at the next Update; the vehicle
+  // heads along each leg (yaw follows the path) and holds the last waypoint.
   void SetPath(std::vector<Waypoint> path);
   // Track a world-frame velocity and a yaw (used by formation controllers).
   void SetVelocitySetpoint(const Vec3& v_world, double yaw_rad);
@@ -62,23 +80,43 @@ class Autopilot {
 
  private:
   enum class Mode { kHover, kPath, kVelocity, kPosition };
+
+  // Velocity setpoint (world) of the current mode; may update yaw_sp_ and
+  // yaw_rate_ff_.
+  Vec3 VelocitySetpoint(const VehicleState& ego, double dt);
+  Vec3 PathVelocity(const VehicleState& ego, double dt);
+  // Velocity PID -> saturated acceleration setpoint (world).
+  Vec3 VelocityLoop(const Vec3& v_sp, const VehicleState& ego, double dt);
+  // Attitude P -> body rate setpoint, from the desired thrust direction.
+  Vec3 AttitudeLoop(const Vec3& z_world_sp, const VehicleState& ego) const;
+  // Rate PID -> body torque.
+  Vec3 RateLoop(const Vec3& w_sp, const VehicleState& ego, double dt);
+
   QuadrotorParams params_;
   AutopilotOptions opt_;
   Mode mode_ = Mode::kHover;
   std::vector<Waypoint> path_;
   int active_wp_ = 0;
+  bool path_start_pending_ = false;
+  Vec3 path_start_ = Vec3::Zero();
   Vec3 p_sp_ = Vec3::Zero();
   Vec3 v_sp_ = Vec3::Zero();
   double yaw_sp_ = 0.0;
+  double yaw_rate_ff_ = 0.0;
   bool hover_latched_ = false;
+  bool have_prev_ = false;  // previous measurements valid for derivatives
   Vec3 vel_integral_ = Vec3::Zero();
-  Vec3 prev_v_err_ = Vec3::Zero();
+  Vec3 prev_v_ = Vec3::Zero();
   Vec3 rate_integral_ = Vec3::Zero();
-  Vec3 prev_rate_err_ = Vec3::Zero();
+  Vec3 prev_w_ = Vec3::Zero();
+  Vec3 w_dot_filtered_ = Vec3::Zero();
+  Vec3 v_dot_filtered_ = Vec3::Zero();
 };
 
 // Mixer: body torques (N m) and collective thrust (N) -> rotor thrusts,
-// clamped to [0, thrust_max] preserving roll/pitch authority first.
+// clamped to [0, thrust_max]. Priority when the rotors saturate: roll/pitch
+// first (scaled down only if they alone do not fit), then collective (shifted
+// to keep roll/pitch authority), then yaw (scaled down to what is left).
 std::array<double, 4> MixQuadX(const QuadrotorParams& params, double collective_n,
                                const Vec3& torque_body);
 

@@ -21,8 +21,25 @@ struct mjData_;
 namespace uavtb::sim {
 
 // A camera fixed to a vehicle body. Zero rpy looks along body +x (forward) with
-// image up along body +z; rpy_deg rotates the camera about body axes
-// (roll about the optical axis, pitch positive = nose up, yaw positive = left).
+// image up along body +z and image right along body -y. rpy_deg = (roll, pitch,
+// yaw) rotates the camera about body axes, applied yaw first, then pitch, then
+// roll about the optical axis:
+//
+//   R_body_mount = Rz(yaw) * Ry(-pitch) * Rx(roll)
+//
+// where the mount frame is FLU-like (x = optical axis, y = image left, z =
+// image up) and Rx/Ry/Rz are right-handed rotations about body x/y/z. So
+// yaw > 0 turns the camera left, pitch > 0 tilts it up (nose up; the minus sign
+// because a right-handed turn about +y (left) dips +x), pitch = -90 looks
+// straight down with image up = body +x, and roll > 0 banks the camera right
+// (its up vector tilts towards image right; the scene appears turned
+// counter-clockwise in the image).
+//
+// Camera frames derived from it (columns = camera axes in the mount frame):
+//   MuJoCo camera (looks along -z, up +y, right +x):  R_mount_mjcam = [-y | z | -x]
+//                    i.e. xyaxes="0 -1 0 0 0 1" for zero rpy
+//   OpenCV camera (x right, y down, z forward):      R_mount_cv = [-y | -z | x]
+// render::MountRotation must equal CameraMountRotation(rpy_deg) * R_mount_cv.
 struct CameraMount {
   std::string name;  // unique per vehicle
   Vec3 pos_body = Vec3(0.15, 0.0, 0.0);
@@ -47,6 +64,8 @@ struct VehicleSpec {
 struct ActorSpec {
   std::string name;
   std::string shape = "box";  // box | sphere | cylinder | capsule
+  // MuJoCo geom size: box half-extents; sphere (radius); cylinder and capsule
+  // (radius, half-length). Positions are of the geom centre.
   Vec3 size = Vec3(0.5, 0.5, 0.5);
   Vec3 rgb = Vec3(0.6, 0.6, 0.6);
   std::vector<double> times_s;   // strictly increasing, times_s[0] = 0
@@ -70,6 +89,16 @@ struct ObjectInfo {
   std::vector<int> geom_ids;  // every geom of the object (subtree of body_id)
 };
 
+// R_body_mount of the formula above (mount frame: x optical axis, y left, z up).
+Mat3 CameraMountRotation(const Vec3& rpy_deg);
+// Orientation of the MuJoCo <camera> element in the body frame (its quat):
+// R_body_mount * R_mount_mjcam.
+Quat CameraQuatInBody(const Vec3& rpy_deg);
+
+// Number of MuJoCo warnings (mju_user_warning) seen by this process since it
+// started. World routes them to uavtb::Log; tests assert this stays 0.
+int MujocoWarningCount();
+
 struct MjModelDeleter { void operator()(mjModel_* m) const; };
 struct MjDataDeleter { void operator()(mjData_* d) const; };
 
@@ -84,7 +113,9 @@ class World {
   const std::string& mjcf() const { return mjcf_; }
 
   // Advances one physics step: applies per-vehicle drag through xfrc_applied,
-  // moves mocap actors along their paths, then mj_step.
+  // then mj_step, then moves mocap actors to their positions at the new time
+  // and recomputes kinematics, so that after Step every pose in data()
+  // (bodies, geoms, cameras) refers to time().
   void Step();
   Tick time() const { return time_; }
   Tick timestep() const { return timestep_; }
@@ -125,13 +156,18 @@ class World {
   std::vector<bool> visible_;
   Tick time_ = 0;
   Tick timestep_ = 2000;
-  // Per vehicle: body id, actuator ids, mocap id per actor ... (implementation detail)
   struct VehicleHandles {
     int body_id = -1;
+    int qpos_adr = -1;  // free joint: 3 position + 4 quaternion (w x y z)
+    int qvel_adr = -1;  // free joint: 3 linear (world) + 3 angular (body frame)
     std::array<int, 4> actuator_ids{};
   };
   std::vector<VehicleHandles> handles_;
-  std::vector<int> actor_mocap_ids_;
+  std::vector<int> actor_mocap_ids_;  // per actor, index into mocap_pos
+
+  Status Bind();  // resolves handles_ and objects_ after compilation
+  void MoveActors(double t_s);
+  void ApplyDrag();
 };
 
 }  // namespace uavtb::sim

@@ -1,8 +1,10 @@
 // Leader tracker: turns detections into a filtered leader estimate.
 //
-// Bearing from the pixel ray through the detection centre; range from apparent
-// size: range = f * span / width_px with the leader's known span. The
-// measurement, rotated into the world frame with the follower's own (ego) pose,
+// Bearing from the pixel ray through the detection's box centre; range from
+// apparent size with the leader's known span: depth z = fx * span / width_px
+// (pinhole: a segment of length span across the line of sight at depth z
+// covers fx * span / z pixels), and the measured point is the centre ray
+// scaled to that depth. The measurement, rotated into the world frame with the follower's own (ego) pose,
 // feeds a constant-velocity Kalman filter (state: position, velocity) whose
 // measurement covariance is anisotropic (range is much less certain than
 // bearing). Track state: tracked while detections arrive, coasting up to

@@ -1,0 +1,250 @@
+// SceneRenderer: scene update and the colour / segmentation passes.
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <string>
+
+#include "gl_context.h"
+#include "scene_renderer.h"
+
+namespace uavtb::render::internal {
+namespace {
+
+// Room for geoms beyond the model's own (tendons, skins); decor (sites,
+// frames, lights) is not drawn, see UpdateScene.
+constexpr int kExtraSceneGeoms = 256;
+
+mjrRect Viewport(const CameraView& view) { return mjrRect{0, 0, view.width, view.height}; }
+
+}  // namespace
+
+Mat3 CameraRotationInWorld(const mjData* d, int cam_id) {
+  // cam_xmat is row-major R_world_mjcam.
+  const Mat3 R_world_mjcam = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(
+      d->cam_xmat + 9 * cam_id);
+  return R_world_mjcam * Vec3(1, -1, -1).asDiagonal();
+}
+
+SceneRenderer::SceneRenderer(const mjModel* m, std::vector<sim::ObjectInfo> objects)
+    : m_(m), objects_(std::move(objects)) {
+  mjv_defaultScene(&scn_);
+  mjv_defaultOption(&opt_);
+  mjv_defaultCamera(&cam_);
+  mjr_defaultContext(&con_);
+}
+
+StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(
+    const mjModel* m, std::vector<sim::ObjectInfo> objects) {
+  if (m == nullptr) return Status::Error("render: no model");
+  for (const sim::ObjectInfo& obj : objects) {
+    if (obj.label_id < 1 || obj.label_id > 0xFFFF) {
+      return Status::Error("render: object '" + obj.name + "' has label id " +
+                           std::to_string(obj.label_id) + " outside [1, 65535]");
+    }
+    if (obj.body_id < 0 || obj.body_id >= m->nbody) {
+      return Status::Error("render: object '" + obj.name + "' has no valid body id");
+    }
+    for (int g : obj.geom_ids) {
+      if (g < 0 || g >= m->ngeom) {
+        return Status::Error("render: object '" + obj.name + "' lists geom id " +
+                             std::to_string(g) + " not in the model");
+      }
+    }
+  }
+  if (Status gl = MakeGlContextCurrent(); !gl.ok()) return gl;
+
+  std::unique_ptr<SceneRenderer> r(new SceneRenderer(m, std::move(objects)));
+  // Uploads meshes, textures and builtin shapes and creates the off-screen
+  // framebuffer (offwidth x offheight, offsamples MSAA) in the current context.
+  mjr_makeContext(m, &r->con_, mjFONTSCALE_100);
+  if (r->con_.offFBO == 0) {
+    return Status::Error("render: MuJoCo could not create its off-screen framebuffer");
+  }
+  mjv_makeScene(m, &r->scn_, m->ngeom + kExtraSceneGeoms);
+
+  r->object_of_geom_.assign(m->ngeom, -1);
+  for (size_t i = 0; i < r->objects_.size(); ++i) {
+    for (int g : r->objects_[i].geom_ids) r->object_of_geom_[g] = static_cast<int>(i);
+    r->max_label_id_ = std::max(r->max_label_id_, r->objects_[i].label_id);
+  }
+  const int maxgeom = r->scn_.maxgeom;
+  r->object_of_scene_geom_.resize(maxgeom);
+  r->label_of_color_.reserve(maxgeom + 1);
+  r->scene_geoms_.resize(maxgeom);
+  r->stats_.resize(r->max_label_id_ + 1);
+  const size_t pixels = static_cast<size_t>(r->con_.offWidth) * r->con_.offHeight;
+  r->rgb_.resize(3 * pixels);
+  r->seg_.resize(3 * pixels);
+  r->depth_.resize(pixels);
+  return r;
+}
+
+SceneRenderer::~SceneRenderer() {
+  // GL objects can only be freed with their context current.
+  if (MakeGlContextCurrent().ok()) mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+}
+
+CameraModel SceneRenderer::Intrinsics(int cam_id, int width, int height) const {
+  return CameraModel::FromFovy(m_->cam_fovy[cam_id], width, height);
+}
+
+Status SceneRenderer::CheckView(const CameraView& view) const {
+  if (view.cam_id < 0 || view.cam_id >= m_->ncam) {
+    return Status::Error("render: camera id " + std::to_string(view.cam_id) + " not in the model");
+  }
+  if (view.width <= 0 || view.height <= 0 || view.width > con_.offWidth ||
+      view.height > con_.offHeight) {
+    const char* name = mj_id2name(m_, mjOBJ_CAMERA, view.cam_id);
+    return Status::Error("render: camera '" + std::string(name ? name : "?") + "' is " +
+                         std::to_string(view.width) + "x" + std::to_string(view.height) +
+                         " but the off-screen buffer is " + std::to_string(con_.offWidth) + "x" +
+                         std::to_string(con_.offHeight) +
+                         "; raise <visual><global offwidth offheight> in the world MJCF");
+  }
+  return Status::Ok();
+}
+
+Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vector<bool>& visible,
+                             const RenderRequest& request, cv::Mat* bgr, GroundTruth* truth,
+                             RenderTimings* timings) {
+  *timings = RenderTimings{};
+  if (Status s = CheckView(view); !s.ok()) return s;
+  if (visible.size() != objects_.size()) {
+    return Status::Error("render: visibility flags for " + std::to_string(visible.size()) +
+                         " objects, the table has " + std::to_string(objects_.size()));
+  }
+  if (Status gl = MakeGlContextCurrent(); !gl.ok()) return gl;
+  // Another SceneRenderer may have bound its own framebuffer since.
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+
+  const bool want_depth = truth != nullptr && request.depth;
+  const bool want_labels = truth != nullptr && request.labels;
+  const bool want_segmentation = truth != nullptr && request.segmentation;
+
+  Stopwatch scene_time;
+  UpdateScene(d, view, visible);
+  timings->scene_ms = scene_time.ms();
+  timings->drawn_geoms = scn_.ngeom;
+
+  RenderColor(view, bgr, want_depth ? &truth->depth_m : nullptr, timings);
+  if (truth == nullptr) return Status::Ok();
+  if (!want_depth) truth->depth_m.release();
+  truth->labels.clear();
+  if (want_segmentation || want_labels) {
+    RenderSegmentation(view, want_segmentation ? &truth->object_id : &object_id_scratch_,
+                       timings);
+  }
+  if (!want_segmentation) truth->object_id.release();
+  if (want_labels) MakeLabels(d, view, visible, request.visibility, truth, timings);
+  return Status::Ok();
+}
+
+void SceneRenderer::UpdateScene(mjData* d, const CameraView& view,
+                                const std::vector<bool>& visible) {
+  cam_.type = mjCAMERA_FIXED;
+  cam_.fixedcamid = view.cam_id;
+  // Static and dynamic geoms only: a camera should not see decor (sites,
+  // joint axes, contact points), which mjCAT_ALL would add.
+  mjv_updateScene(m_, d, &opt_, nullptr, &cam_, mjCAT_STATIC | mjCAT_DYNAMIC, &scn_);
+
+  const double extent = m_->stat.extent;
+  const Vec3 p_world_cam(d->cam_xpos[3 * view.cam_id], d->cam_xpos[3 * view.cam_id + 1],
+                         d->cam_xpos[3 * view.cam_id + 2]);
+  frustum_.emplace(Intrinsics(view.cam_id, view.width, view.height), p_world_cam,
+                   CameraRotationInWorld(d, view.cam_id), m_->vis.map.znear * extent,
+                   m_->vis.map.zfar * extent);
+  const bool cull = !OffscreenGeomsMatter();
+
+  // Remove hidden objects and geoms outside the frustum, and renumber segids
+  // to the compacted indices, so a segmentation colour (segid + 1) indexes
+  // label_of_color_ directly.
+  label_of_color_.assign(1, 0);
+  int kept = 0;
+  for (int i = 0; i < scn_.ngeom; ++i) {
+    const mjvGeom& geom = scn_.geoms[i];
+    const bool model_geom = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 &&
+                            geom.objid < m_->ngeom;
+    const int object = model_geom ? object_of_geom_[geom.objid] : -1;
+    if (object >= 0 && !visible[object]) continue;
+    // Planes and height fields are unbounded or large: always kept.
+    if (cull && model_geom && geom.type != mjGEOM_PLANE && geom.type != mjGEOM_HFIELD &&
+        !frustum_->MayShow(Vec3(geom.pos[0], geom.pos[1], geom.pos[2]),
+                           m_->geom_rbound[geom.objid])) {
+      continue;
+    }
+    if (kept != i) scn_.geoms[kept] = geom;
+    scn_.geoms[kept].segid = kept;
+    object_of_scene_geom_[kept] = object;
+    label_of_color_.push_back(
+        static_cast<std::uint16_t>(object >= 0 ? objects_[object].label_id : 0));
+    ++kept;
+  }
+  scn_.ngeom = kept;
+}
+
+bool SceneRenderer::OffscreenGeomsMatter() const {
+  if (scn_.flags[mjRND_SHADOW]) {
+    for (int i = 0; i < scn_.nlight; ++i) {
+      if (scn_.lights[i].castshadow) return true;
+    }
+  }
+  if (scn_.flags[mjRND_REFLECTION]) {
+    for (int i = 0; i < scn_.ngeom; ++i) {
+      if (scn_.geoms[i].reflectance > 0) return true;
+    }
+  }
+  return false;
+}
+
+void SceneRenderer::Draw(const CameraView& view, bool segmentation, RenderTimings* timings) {
+  Stopwatch draw_time;
+  scn_.flags[mjRND_SEGMENT] = segmentation;
+  scn_.flags[mjRND_IDCOLOR] = segmentation;
+  mjr_render(Viewport(view), &scn_, &con_);
+  // llvmpipe rasterises asynchronously; finishing here charges the drawing to
+  // the draw and not to the read-back that would wait for it anyway.
+  glFinish();
+  scn_.flags[mjRND_SEGMENT] = 0;
+  scn_.flags[mjRND_IDCOLOR] = 0;
+  timings->gl_draw_ms += draw_time.ms();
+}
+
+void SceneRenderer::Read(const mjrRect& rect, unsigned char* rgb, float* depth,
+                         RenderTimings* timings) {
+  Stopwatch read_time;
+  mjr_readPixels(rgb, depth, rect, &con_);
+  timings->gl_read_ms += read_time.ms();
+}
+
+void SceneRenderer::RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* depth_m,
+                                RenderTimings* timings) {
+  Stopwatch color_time;
+  Draw(view, /*segmentation=*/false, timings);
+  // Depth comes with the colour read: one multisample resolve for both.
+  Read(Viewport(view), rgb_.data(), depth_m != nullptr ? depth_.data() : nullptr, timings);
+  RgbBottomUpToBgr(rgb_.data(), view.width, view.height, bgr);
+  timings->rgb_ms = color_time.ms();
+  if (depth_m == nullptr) return;
+
+  Stopwatch depth_time;
+  // The frustum mjv_updateScene gives fixed cameras (model units: metres).
+  const double extent = m_->stat.extent;
+  DepthBottomUpToMetres(depth_.data(), view.width, view.height, m_->vis.map.znear * extent,
+                        m_->vis.map.zfar * extent, depth_m);
+  timings->depth_ms = depth_time.ms();
+}
+
+void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_id,
+                                       RenderTimings* timings) {
+  Stopwatch segmentation_time;
+  // mjr_render's segmentation mode draws flat, unlit, without multisampling,
+  // skybox, shadows or reflections: each pixel is exactly one geom's colour.
+  Draw(view, /*segmentation=*/true, timings);
+  Read(Viewport(view), seg_.data(), nullptr, timings);
+  for (PixelStats& s : stats_) s = PixelStats{};
+  DecodeSegmentation(seg_.data(), view.width, view.height, label_of_color_, object_id, &stats_);
+  timings->segmentation_ms = segmentation_time.ms();
+}
+
+}  // namespace uavtb::render::internal

@@ -1,0 +1,167 @@
+// A small typed reader over yaml-cpp nodes, private to the scenario loader.
+//
+// Every node carries its full dotted key path ("vehicles[1].start.position")
+// and the 1-based source line to report for it (the line of its key when it
+// is a mapping value, its own line when it is a list item). Problems go to one
+// Document per file, which keeps only the first (ARCHITECTURE.md, Errors: one
+// message naming file, line and key); once a document has failed, every later
+// read is a no-op that leaves its output untouched.
+//
+// A mapping is opened with the keys its reader allows and requires, so a typo
+// is reported as an unknown key (with the closest allowed key) before the
+// missing key it was meant to be.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "uavtb/core/status.h"
+#include "uavtb/core/types.h"
+
+namespace uavtb::scenarios::yaml_reader {
+
+using Keys = std::vector<std::string_view>;
+
+// The first error of one source file.
+class Document {
+ public:
+  explicit Document(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+  // Keeps the first failure only; line <= 0 and an empty key are omitted.
+  void Fail(int line, const std::string& key, const std::string& what);
+  bool failed() const { return !status_.ok(); }
+  const Status& status() const { return status_; }
+
+ private:
+  std::string file_;
+  Status status_;
+};
+
+// Bounds on a number; the message names the bound that is violated
+// ("rate_hz must be > 0, got -5").
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+  // The violated bound, e.g. "> 0", or nothing when v is inside.
+  std::optional<std::string> Violated(double v) const;
+};
+constexpr Range kAnyNumber{};
+constexpr Range Above(double lo) { return {lo, kAnyNumber.hi, true, false}; }
+constexpr Range AtLeast(double lo) { return {lo, kAnyNumber.hi, false, false}; }
+constexpr Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr Range Exclusive(double lo, double hi) { return {lo, hi, true, true}; }
+constexpr Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }
+
+// "12", "0.002", "1e+06": six significant digits, for bounds in messages.
+std::string FormatNumber(double v);
+
+// The closest candidate by edit distance (transpositions count one), if it is
+// close enough to be what was meant.
+std::optional<std::string> Suggest(std::string_view word, const Keys& candidates);
+// " (did you mean 'x'?)" or " (known: a, b, c)": ends a message about `word`.
+std::string SuggestionSuffix(std::string_view word, const Keys& candidates);
+
+// [A-Za-z0-9_]+, and '-' too when allow_dash.
+bool IsIdentifier(std::string_view s, bool allow_dash);
+
+class Value {
+ public:
+  Value(Document& doc, YAML::Node node, std::string path, int line)
+      : doc_(&doc), node_(std::move(node)), path_(std::move(path)), line_(line) {}
+
+  Document& doc() const { return *doc_; }
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  int line() const { return line_; }
+  // Last component of the path ("rate_hz", "position[1]"), for messages.
+  std::string leaf() const;
+  // "'abc'", "the string '5'" (quoted), "a list", "a mapping", "an empty
+  // value": what was found instead.
+  std::string Describe() const;
+
+  void Fail(const std::string& what) const { doc_->Fail(line_, path_, what); }
+  bool failed() const { return doc_->failed(); }
+
+  // Typed reads: nullopt after reporting why (or when the document has failed).
+  std::optional<double> AsNumber(Range range = kAnyNumber) const;
+  std::optional<int> AsInt(Range range = kAnyNumber) const;
+  std::optional<std::uint64_t> AsUint64() const;
+  std::optional<bool> AsBool() const;
+  std::optional<std::string> AsString() const;
+  std::optional<Vec3> AsVec3(Range each = kAnyNumber) const;
+  // Items carry paths "<path>[i]" and their own lines.
+  std::optional<std::vector<Value>> AsList() const;
+  // A child of a mapping without opening it (to dispatch on `type` first).
+  std::optional<Value> Peek(std::string_view key) const;
+
+ private:
+  Document* doc_;
+  YAML::Node node_;
+  std::string path_;
+  int line_;
+};
+
+class Map {
+ public:
+  // Opens `v` as a mapping. Reports, in this order: not a mapping; a key that
+  // is not a plain scalar, repeated, or outside `allowed` (with a suggestion);
+  // the first key of `required` that is absent (at the mapping's line).
+  static std::optional<Map> Open(const Value& v, const Keys& allowed, const Keys& required = {});
+
+  const Value& self() const { return self_; }
+  bool Has(std::string_view key) const { return Get(key).has_value(); }
+  std::optional<Value> Get(std::string_view key) const;
+
+  // Optional keys: `out` keeps its default when the key is absent or bad.
+  void Read(std::string_view key, double& out, Range range = kAnyNumber) const;
+  void Read(std::string_view key, std::optional<double>& out, Range range = kAnyNumber) const;
+  void Read(std::string_view key, int& out, Range range = kAnyNumber) const;
+  void Read(std::string_view key, std::uint64_t& out) const;
+  void Read(std::string_view key, bool& out) const;
+  void Read(std::string_view key, std::string& out) const;
+  void Read(std::string_view key, Vec3& out, Range each = kAnyNumber) const;
+  // A name matching IsIdentifier.
+  void ReadName(std::string_view key, std::string& out, bool allow_dash = false) const;
+  // One of `choices`; `what` names the kind in the message ("vehicle type").
+  void ReadChoice(std::string_view key, std::string& out, const Keys& choices,
+                  const std::string& what) const;
+
+ private:
+  explicit Map(Value self) : self_(std::move(self)) {}
+  Value self_;
+  std::vector<std::pair<std::string, Value>> entries_;
+};
+
+// An options struct field set by its key in a scenario (a table of these
+// lists a block's keys, ranges and targets in one place).
+template <class Options, class T>
+struct Field {
+  std::string_view key;
+  T Options::*member;
+  Range range;
+};
+
+// Opens block `key` of `parent` (if present) with the fields' keys plus
+// `extra`, and reads every field that is given.
+template <class Options, class T, std::size_t N>
+std::optional<Map> ReadFields(const Map& parent, std::string_view key,
+                              const Field<Options, T> (&fields)[N], Options& out, Keys extra = {}) {
+  const std::optional<Value> block = parent.Get(key);
+  if (!block) return std::nullopt;
+  for (const auto& f : fields) extra.push_back(f.key);
+  std::optional<Map> m = Map::Open(*block, extra);
+  if (m) {
+    for (const auto& f : fields) m->Read(f.key, out.*(f.member), f.range);
+  }
+  return m;
+}
+
+}  // namespace uavtb::scenarios::yaml_reader

@@ -1,0 +1,111 @@
+#include "uavtb/render/camera_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "uavtb/core/frames.h"
+
+namespace uavtb::render {
+namespace {
+
+TEST(CameraModelTest, FromFovyIntrinsics) {
+  const CameraModel camera = CameraModel::FromFovy(60.0, 640, 480);
+  EXPECT_NEAR(camera.fy(), 240.0 / std::tan(DegToRad(30.0)), 1e-9);
+  EXPECT_DOUBLE_EQ(camera.fx(), camera.fy());
+  EXPECT_DOUBLE_EQ(camera.cx(), 319.5);
+  EXPECT_DOUBLE_EQ(camera.cy(), 239.5);
+  EXPECT_EQ(camera.width(), 640);
+  EXPECT_EQ(camera.height(), 480);
+  EXPECT_DOUBLE_EQ(camera.fovy_deg(), 60.0);
+}
+
+TEST(CameraModelTest, TopAndBottomEdgesSpanTheFieldOfView) {
+  const CameraModel camera = CameraModel::FromFovy(50.0, 320, 240);
+  // The top edge of the image (v = -0.5) is fovy/2 above the optical axis.
+  const Vec3 ray = camera.Ray(Vec2(camera.cx(), -0.5));
+  EXPECT_NEAR(std::atan2(-ray.y(), ray.z()), DegToRad(25.0), 1e-12);
+}
+
+TEST(CameraModelTest, ProjectUnprojectRoundTrip) {
+  const CameraModel camera = CameraModel::FromFovy(70.0, 1280, 720);
+  for (const Vec3& p_cam : {Vec3(0, 0, 1), Vec3(1.5, -0.7, 8.0), Vec3(-3, 2, 4.5)}) {
+    const std::optional<Vec2> uv = camera.Project(p_cam);
+    ASSERT_TRUE(uv.has_value());
+    EXPECT_NEAR((camera.Unproject(*uv, p_cam.z()) - p_cam).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((camera.Ray(*uv) - p_cam.normalized()).norm(), 0.0, 1e-12);
+  }
+  const Vec2 uv(100.25, 600.75);
+  EXPECT_NEAR((*camera.Project(camera.Unproject(uv, 3.0)) - uv).norm(), 0.0, 1e-9);
+}
+
+TEST(CameraModelTest, AxesOfTheImage) {
+  const CameraModel camera = CameraModel::FromFovy(60.0, 640, 480);
+  const Vec2 centre = *camera.Project(Vec3(0, 0, 5));
+  EXPECT_NEAR((centre - Vec2(319.5, 239.5)).norm(), 0.0, 1e-12);
+  EXPECT_GT(camera.Project(Vec3(1, 0, 5))->x(), centre.x());  // x right
+  EXPECT_GT(camera.Project(Vec3(0, 1, 5))->y(), centre.y());  // y down
+}
+
+TEST(CameraModelTest, BehindTheCameraDoesNotProject) {
+  const CameraModel camera = CameraModel::FromFovy(60.0, 640, 480);
+  EXPECT_FALSE(camera.Project(Vec3(0, 0, -1)).has_value());
+  EXPECT_FALSE(camera.Project(Vec3(1, 1, 0)).has_value());
+}
+
+TEST(CameraModelTest, InImageUsesPixelEdges) {
+  const CameraModel camera = CameraModel::FromFovy(60.0, 640, 480);
+  EXPECT_TRUE(camera.InImage(Vec2(-0.5, -0.5)));
+  EXPECT_TRUE(camera.InImage(Vec2(639.49, 479.49)));
+  EXPECT_FALSE(camera.InImage(Vec2(639.5, 10)));
+  EXPECT_FALSE(camera.InImage(Vec2(10, -0.51)));
+}
+
+TEST(CameraModelTest, SetMountKeepsExtrinsics) {
+  CameraModel camera = CameraModel::FromFovy(60.0, 640, 480);
+  const Mat3 R_body_cam = MountRotation(Vec3(0, -20, 5));
+  camera.SetMount(Vec3(0.15, 0, -0.02), R_body_cam);
+  EXPECT_EQ(camera.p_body_cam(), Vec3(0.15, 0, -0.02));
+  EXPECT_EQ(camera.R_body_cam(), R_body_cam);
+}
+
+TEST(MountRotationTest, ZeroLooksForwardWithImageUpAlongBodyZ) {
+  const Mat3 R_body_cam = MountRotation(Vec3::Zero());
+  EXPECT_NEAR((R_body_cam.col(0) - Vec3(0, -1, 0)).norm(), 0.0, 1e-12);  // image right
+  EXPECT_NEAR((R_body_cam.col(1) - Vec3(0, 0, -1)).norm(), 0.0, 1e-12);  // image down
+  EXPECT_NEAR((R_body_cam.col(2) - Vec3(1, 0, 0)).norm(), 0.0, 1e-12);   // optical axis
+}
+
+TEST(MountRotationTest, SignsOfPitchYawRoll) {
+  // Pitch up tilts the optical axis towards body +z.
+  const Vec3 axis_up = MountRotation(Vec3(0, 30, 0)).col(2);
+  EXPECT_NEAR(std::asin(axis_up.z()), DegToRad(30.0), 1e-12);
+  // Pitch -90 looks straight down with image up along body +x.
+  const Mat3 down = MountRotation(Vec3(0, -90, 0));
+  EXPECT_NEAR((down.col(2) - Vec3(0, 0, -1)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((-down.col(1) - Vec3(1, 0, 0)).norm(), 0.0, 1e-12);
+  // Yaw left turns the optical axis towards body +y.
+  const Vec3 axis_left = MountRotation(Vec3(0, 0, 40)).col(2);
+  EXPECT_NEAR(std::atan2(axis_left.y(), axis_left.x()), DegToRad(40.0), 1e-12);
+  // Roll keeps the optical axis; positive roll tilts image up towards image
+  // right (body -y): the camera banks right.
+  const Mat3 rolled = MountRotation(Vec3(20, 0, 0));
+  EXPECT_NEAR((rolled.col(2) - Vec3(1, 0, 0)).norm(), 0.0, 1e-12);
+  const Vec3 image_up = -rolled.col(1);
+  EXPECT_LT(image_up.y(), 0.0);
+  EXPECT_NEAR(std::atan2(-image_up.y(), image_up.z()), DegToRad(20.0), 1e-12);
+}
+
+TEST(MountRotationTest, RollIsAboutTheOpticalAxisAfterPitchAndYaw) {
+  // Extrinsic body-axis rotations applied roll, pitch, yaw (R = Rz Ry Rx):
+  // roll never moves the optical axis, whatever pitch and yaw are.
+  const Vec3 a = MountRotation(Vec3(0, 15, -35)).col(2);
+  const Vec3 b = MountRotation(Vec3(50, 15, -35)).col(2);
+  EXPECT_NEAR((a - b).norm(), 0.0, 1e-12);
+  const Mat3 R = MountRotation(Vec3(50, 15, -35));
+  EXPECT_NEAR((R.transpose() * R - Mat3::Identity()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace uavtb::render

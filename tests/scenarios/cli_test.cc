@@ -1,0 +1,98 @@
+// The command line on bad input: one clear message naming file, line and key,
+// exit code 2, and no output folder created.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+CliResult RunCli(const std::string& args) {
+  const std::string cmd = std::string(UAVTB_CLI) + " " + args + " 2>&1";
+  CliResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CliBadInputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("uavtb_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    std::ifstream in(fs::path(UAVTB_SOURCE_DIR) / "scenarios" / "leader_follower.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    good_ = ss.str();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes the default scenario with `from` replaced by `to` (first occurrence).
+  fs::path Variant(const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = good_;
+    const auto pos = text.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    if (pos != std::string::npos) text.replace(pos, from.size(), to);
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  void ExpectRejected(const fs::path& file, const std::string& needle) {
+    const fs::path out = dir_ / "out";
+    const CliResult r = RunCli("run " + file.string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
+    // One message: a single line.
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+
+  fs::path dir_;
+  std::string good_;
+};
+
+TEST_F(CliBadInputTest, TypoedKey) {
+  ExpectRejected(Variant("typo.yaml", "duration:", "duraton:"), "did you mean 'duration'");
+}
+
+TEST_F(CliBadInputTest, NegativeRate) {
+  ExpectRejected(Variant("rate.yaml", "rate_hz: 15", "rate_hz: -15"), "rate_hz");
+}
+
+TEST_F(CliBadInputTest, MissingWorldFile) {
+  ExpectRejected(Variant("world.yaml", "open_field.xml", "no_such_world.xml"), "no_such_world.xml");
+}
+
+TEST_F(CliBadInputTest, NotYaml) {
+  const fs::path p = dir_ / "binary.yaml";
+  std::ofstream(p) << "{{{ [ this is : not yaml\n\t: - ]";
+  ExpectRejected(p, ":");
+}
+
+TEST_F(CliBadInputTest, BadArgumentIsExitTwo) {
+  const CliResult r = RunCli("run --seed notanumber");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,88 @@
+// Closed-loop scenario tests: the loop holds formation from pixels alone, a
+// camera blackout loses the track (so nothing leaks from ground truth), and a
+// run is byte-for-byte reproducible from its seed.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "uavtb/scenarios/loader.h"
+#include "uavtb/scenarios/runner.h"
+
+namespace uavtb::scenarios {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(UAVTB_SOURCE_DIR) / "scenarios";
+
+Scenario Load(const std::string& file) {
+  auto s = LoadScenarioFile(kScenarios / file);
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  return s.value();
+}
+
+RunResult Run(const Scenario& s, RunOptions options = {}) {
+  if (options.out_dir.empty()) options.write_outputs = false;
+  auto r = RunScenario(s, options);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  return r.value();
+}
+
+std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(ScenarioRunTest, DefaultScenarioHoldsFormationFromPixels) {
+  const RunResult r = Run(Load("leader_follower.yaml"));
+  EXPECT_TRUE(r.passed);
+  EXPECT_LE(*r.Metric("formation_error_rms"), 1.5);
+  EXPECT_LE(*r.Metric("formation_error_max"), 4.0);
+  EXPECT_LE(*r.Metric("longest_lost_s"), 0.5);
+  EXPECT_GT(*r.Metric("time_tracked_fraction"), 0.9);
+}
+
+TEST(ScenarioRunTest, BlackoutLosesTrackAndFormationWhileControlStaysBlind) {
+  Scenario blackout = Load("leader_follower_blackout.yaml");
+  blackout.duration_s = 40;
+  Scenario clear = blackout;
+  clear.events.clear();
+
+  const RunResult with = Run(blackout);
+  const RunResult without = Run(clear);
+  // Without the blackout the same scenario holds formation ...
+  EXPECT_LE(*without.Metric("formation_error_max"), 4.0);
+  EXPECT_LE(*without.Metric("longest_lost_s"), 0.5);
+  // ... with it the track is declared lost and the follower leaves the bound.
+  EXPECT_GE(*with.Metric("longest_lost_s"), 3.0);
+  EXPECT_GT(*with.Metric("formation_error_max"), 4.0);
+}
+
+TEST(ScenarioRunTest, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDiffers) {
+  Scenario s = Load("leader_follower.yaml");
+  s.duration_s = 8;
+  const auto base = std::filesystem::temp_directory_path() / "uavtb_determinism_test";
+  std::filesystem::remove_all(base);
+  RunOptions o;
+  o.video = false;
+  o.plots = false;
+  o.out_dir = base / "a";
+  Run(s, o);
+  o.out_dir = base / "b";
+  Run(s, o);
+  o.out_dir = base / "c";
+  o.seed = s.seed + 1;
+  Run(s, o);
+  for (const char* f : {"report.json", "timeseries.csv"}) {
+    const std::string a = ReadFile(base / "a" / f), b = ReadFile(base / "b" / f),
+                      c = ReadFile(base / "c" / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, b) << f << " differs between two runs with the same seed";
+    EXPECT_NE(a, c) << f << " is the same for another seed";
+  }
+  std::filesystem::remove_all(base);
+}
+
+}  // namespace
+}  // namespace uavtb::scenarios
