@@ -7,7 +7,8 @@
 //   bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <cstdio>
+#include <time.h>
+
 #include <memory>
 #include <string>
 
@@ -74,6 +75,14 @@ Bench& GetBench() {
   return *bench;
 }
 
+// CPU time of the whole process, llvmpipe's rasteriser threads included (the
+// benchmark's own CPU column counts the calling thread only).
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 enum Level { kRgb = 0, kRgbDepth = 1, kAll = 2 };
 
 void BM_Render(benchmark::State& state) {
@@ -91,6 +100,7 @@ void BM_Render(benchmark::State& state) {
 
   GroundTruth truth;
   RenderTimings sum;
+  const double cpu_start_ms = ProcessCpuMs();
   for (auto _ : state) {
     StatusOr<Frame> frame = bench.renderer->Render(*bench.world, camera, request, &truth);
     if (!frame.ok()) {
@@ -109,6 +119,7 @@ void BM_Render(benchmark::State& state) {
     sum.drawn_geoms = t.drawn_geoms;
   }
   const auto avg = benchmark::Counter::kAvgIterations;
+  state.counters["proc_cpu_ms"] = benchmark::Counter(ProcessCpuMs() - cpu_start_ms, avg);
   state.counters["scene_ms"] = benchmark::Counter(sum.scene_ms, avg);
   state.counters["rgb_ms"] = benchmark::Counter(sum.rgb_ms, avg);
   state.counters["depth_ms"] = benchmark::Counter(sum.depth_ms, avg);
@@ -118,8 +129,8 @@ void BM_Render(benchmark::State& state) {
   state.counters["read_ms"] = benchmark::Counter(sum.gl_read_ms, avg);
   state.counters["geoms"] = sum.drawn_geoms;
   static const char* kLevelNames[] = {"rgb", "rgb+depth", "rgb+depth+seg+labels"};
-  state.SetLabel(std::to_string(resolution.width) + "x" + std::to_string(resolution.height) +
-                 " " + kLevelNames[level]);
+  state.SetLabel(std::to_string(resolution.width) + "x" + std::to_string(resolution.height) + " " +
+                 kLevelNames[level]);
 }
 
 BENCHMARK(BM_Render)

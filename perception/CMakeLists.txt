@@ -2,6 +2,7 @@ add_library(uavtb_perception
   src/messages.cc
   src/pipeline.cc
   src/detect/color_blob_detector.cc
+  src/detect/subpixel_extent.cc
   src/track/leader_tracker.cc)
 target_include_directories(uavtb_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,6 +1,7 @@
 add_library(uavtb_sim
   src/autopilot.cc
   src/mjcf_composer.cc
+  src/wind.cc
   src/world.cc)
 target_include_directories(uavtb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,9 +3,10 @@
   and detection scenarios. Standalone-loadable (World::Create compiles it on its
   own first, so MuJoCo's errors point into this file).
 
-  - Ground: checker texture of two grass greens with random earth/grey marks,
-    20 m per repeat, so the ground has texture for image registration (KLT) but
-    no single-scale pattern; darker field patches and two gravel roads on top.
+  - Ground: checker texture of two grass greens (32 m squares, 64 m period)
+    with random earth-coloured marks of 0.5 m, so the ground has texture for
+    image registration (KLT) but no single-scale pattern; darker field
+    patches and two gravel roads on top.
   - About 40 static structures (buildings, sheds, silos, trees) between 25 m
     and 400 m from the origin; nothing is taller than 25 m, so flight at 30 m
     clears everything, and a 25 m disc around the origin is clear for landing.
@@ -32,23 +33,27 @@
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.38 0.56 0.82"
              rgb2="0.86 0.89 0.93" width="512" height="3072"/>
+    <!-- Ground textures are coarse on purpose: one texel is 0.5 m (grass) or
+         0.25-0.3 m (fields), so the random marks are blobs of a few pixels
+         from 30 m, not sub-pixel noise that mipmapping averages away. -->
     <texture name="grass" type="2d" builtin="checker" rgb1="0.30 0.42 0.22"
-             rgb2="0.35 0.44 0.27" mark="random" random="0.08" markrgb="0.46 0.43 0.37"
-             width="512" height="512"/>
+             rgb2="0.34 0.44 0.26" mark="random" random="0.18" markrgb="0.42 0.41 0.33"
+             width="128" height="128"/>
     <texture name="ploughed" type="2d" builtin="checker" rgb1="0.36 0.31 0.25"
-             rgb2="0.31 0.27 0.22" mark="random" random="0.15" markrgb="0.44 0.41 0.36"
-             width="256" height="256"/>
+             rgb2="0.33 0.29 0.24" mark="random" random="0.3" markrgb="0.45 0.42 0.37"
+             width="64" height="64"/>
     <texture name="meadow" type="2d" builtin="checker" rgb1="0.42 0.47 0.28"
-             rgb2="0.38 0.45 0.26" mark="random" random="0.1" markrgb="0.30 0.38 0.20"
-             width="256" height="256"/>
+             rgb2="0.39 0.45 0.27" mark="random" random="0.25" markrgb="0.27 0.36 0.19"
+             width="64" height="64"/>
     <texture name="gravel" type="2d" builtin="flat" rgb1="0.52 0.51 0.48"
-             mark="random" random="0.3" markrgb="0.40 0.40 0.39" width="128" height="128"/>
+             mark="random" random="0.3" markrgb="0.40 0.40 0.39" width="64" height="64"/>
 
-    <material name="ground" texture="grass" texuniform="true" texrepeat="0.05 0.05"
+    <material name="ground" texture="grass" texuniform="true" texrepeat="0.015625 0.015625"
               specular="0.05" shininess="0.05" reflectance="0"/>
-    <material name="ploughed" texture="ploughed" texuniform="true" texrepeat="0.2 0.2" specular="0.02"/>
-    <material name="meadow" texture="meadow" texuniform="true" texrepeat="0.1 0.1" specular="0.02"/>
-    <material name="gravel" texture="gravel" texuniform="true" texrepeat="0.5 0.5" specular="0.05"/>
+    <material name="ploughed" texture="ploughed" texuniform="true" texrepeat="0.0625 0.0625"
+              specular="0.02"/>
+    <material name="meadow" texture="meadow" texuniform="true" texrepeat="0.05 0.05" specular="0.02"/>
+    <material name="gravel" texture="gravel" texuniform="true" texrepeat="0.15 0.15" specular="0.05"/>
     <material name="wall_white" rgba="0.88 0.88 0.86 1" specular="0.2"/>
     <material name="wall_grey" rgba="0.58 0.59 0.61 1" specular="0.2"/>
     <material name="wall_red" rgba="0.46 0.12 0.11 1" specular="0.1"/>
@@ -64,7 +69,8 @@
   <worldbody>
     <light name="sun" directional="true" pos="0 0 200" dir="-0.35 -0.25 -0.9"
            diffuse="0.75 0.74 0.72" specular="0.2 0.2 0.2" castshadow="false"/>
-    <geom name="ground" type="plane" size="500 500 1" material="ground"/>
+    <!-- Beyond the structures, out to the far plane, so the horizon is ground and fog. -->
+    <geom name="ground" type="plane" size="1500 1500 1" material="ground"/>
 
     <!-- Fields and roads: slabs 10-15 cm high, enough that they do not z-fight
          with the plane (or each other) at a few hundred metres. -->

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "uavtb/core/frames.h"
+#include "uavtb/sim/world.h"
 
 namespace uavtb::render {
 
@@ -44,21 +45,15 @@ bool CameraModel::InImage(const Vec2& uv) const {
 }
 
 Mat3 MountRotation(const Vec3& rpy_deg) {
-  // Zero rpy: the OpenCV camera looks along body +x with image right along
-  // body -y and image down along body -z (columns are the camera axes in body).
-  Mat3 R_body_cam0;
-  R_body_cam0.col(0) = -Vec3::UnitY();
-  R_body_cam0.col(1) = -Vec3::UnitZ();
-  R_body_cam0.col(2) = Vec3::UnitX();
-  // Then rotations about the fixed body axes: roll about x (the optical axis
-  // of the zero mount), pitch about y, yaw about z. Body y points left, so a
-  // positive rotation about it lowers the nose; the mount's "pitch positive =
-  // up" is therefore a rotation by -pitch (see tests/core PitchUpRaisesNose).
-  const Mat3 R_body_mount = (Eigen::AngleAxisd(DegToRad(rpy_deg.z()), Vec3::UnitZ()) *
-                             Eigen::AngleAxisd(-DegToRad(rpy_deg.y()), Vec3::UnitY()) *
-                             Eigen::AngleAxisd(DegToRad(rpy_deg.x()), Vec3::UnitX()))
-                                .toRotationMatrix();
-  return R_body_mount * R_body_cam0;
+  // sim owns the mount convention (sim::CameraMount) and writes the MJCF
+  // camera from it; using its rotation here keeps the two from drifting.
+  // The OpenCV camera in the mount frame (x optical axis, y left, z up):
+  // image right = -y, image down = -z, optical axis = +x.
+  Mat3 R_mount_cam;
+  R_mount_cam.col(0) = -Vec3::UnitY();
+  R_mount_cam.col(1) = -Vec3::UnitZ();
+  R_mount_cam.col(2) = Vec3::UnitX();
+  return sim::CameraMountRotation(rpy_deg) * R_mount_cam;
 }
 
 }  // namespace uavtb::render

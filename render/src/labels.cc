@@ -44,8 +44,7 @@ int SceneRenderer::CountUnoccluded(const CameraView& view, int index, RenderTimi
   if (n == 0 || bounds.empty()) return 0;
   Draw(view, /*segmentation=*/true, timings);
   // OpenGL rows count from the bottom.
-  const mjrRect rect{bounds.x, view.height - bounds.y - bounds.height, bounds.width,
-                     bounds.height};
+  const mjrRect rect{bounds.x, view.height - bounds.y - bounds.height, bounds.width, bounds.height};
   Read(rect, seg_.data(), nullptr, timings);
   ++timings->unoccluded_passes;
   return CountCoveredPixels(seg_.data(), bounds.width, bounds.height);

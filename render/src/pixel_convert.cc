@@ -14,8 +14,8 @@ void RgbBottomUpToBgr(const unsigned char* rgb, int width, int height, cv::Mat* 
   cv::flip(*bgr, *bgr, 0);
 }
 
-void DepthBottomUpToMetres(const float* depth, int width, int height, double znear_m,
-                           double zfar_m, cv::Mat* depth_m) {
+void DepthBottomUpToMetres(const float* depth, int width, int height, double znear_m, double zfar_m,
+                           cv::Mat* depth_m) {
   depth_m->create(height, width, CV_32FC1);
   // Inverse of the perspective depth mapping d = (1/zn - 1/z) / (1/zn - 1/zf):
   // z = zn zf / (zf - d (zf - zn)).

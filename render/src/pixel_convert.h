@@ -16,8 +16,8 @@ void RgbBottomUpToBgr(const unsigned char* rgb, int width, int height, cv::Mat* 
 // depth: width*height window depths in [0, 1], bottom-up, standard (not
 // reversed) mapping of the perspective frustum [znear, zfar]. depth_m: CV_32FC1
 // metres along the optical axis, top-down; empty pixels read zfar.
-void DepthBottomUpToMetres(const float* depth, int width, int height, double znear_m,
-                           double zfar_m, cv::Mat* depth_m);
+void DepthBottomUpToMetres(const float* depth, int width, int height, double znear_m, double zfar_m,
+                           cv::Mat* depth_m);
 
 // Pixel count and tight bounds of one label in a segmentation image.
 struct PixelStats {

@@ -75,15 +75,16 @@ StatusOr<Frame> Renderer::Render(const sim::World& world, const std::string& cam
   if (!resolved.ok()) return resolved.status();
 
   const std::vector<sim::ObjectInfo>& objects = scene.objects();
-  for (size_t i = 0; i < objects.size(); ++i) impl_->visible[i] = world.visible(objects[i].label_id);
+  for (size_t i = 0; i < objects.size(); ++i)
+    impl_->visible[i] = world.visible(objects[i].label_id);
 
   Frame frame;
   frame.stamp = world.time();
   frame.camera = camera;
   const internal::CameraView& view = resolved->view;
-  frame.camera_model = scene.Intrinsics(view.cam_id, view.width, view.height)
-                           .SetMount(resolved->mount->pos_body,
-                                     MountRotation(resolved->mount->rpy_deg));
+  frame.camera_model =
+      scene.Intrinsics(view.cam_id, view.width, view.height)
+          .SetMount(resolved->mount->pos_body, MountRotation(resolved->mount->rpy_deg));
   Status status =
       scene.Render(world.data(), view, impl_->visible, request, &frame.image, truth, &timings_);
   if (!status.ok()) return status;

@@ -20,8 +20,8 @@ mjrRect Viewport(const CameraView& view) { return mjrRect{0, 0, view.width, view
 
 Mat3 CameraRotationInWorld(const mjData* d, int cam_id) {
   // cam_xmat is row-major R_world_mjcam.
-  const Mat3 R_world_mjcam = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(
-      d->cam_xmat + 9 * cam_id);
+  const Mat3 R_world_mjcam =
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * cam_id);
   return R_world_mjcam * Vec3(1, -1, -1).asDiagonal();
 }
 
@@ -44,11 +44,11 @@ StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(
     if (obj.body_id < 0 || obj.body_id >= m->nbody) {
       return Status::Error("render: object '" + obj.name + "' has no valid body id");
     }
-    for (int g : obj.geom_ids) {
-      if (g < 0 || g >= m->ngeom) {
-        return Status::Error("render: object '" + obj.name + "' lists geom id " +
-                             std::to_string(g) + " not in the model");
-      }
+    const auto bad_geom = std::find_if(obj.geom_ids.begin(), obj.geom_ids.end(),
+                                       [m](int g) { return g < 0 || g >= m->ngeom; });
+    if (bad_geom != obj.geom_ids.end()) {
+      return Status::Error("render: object '" + obj.name + "' lists geom id " +
+                           std::to_string(*bad_geom) + " not in the model");
     }
   }
   if (Status gl = MakeGlContextCurrent(); !gl.ok()) return gl;
@@ -132,8 +132,7 @@ Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vecto
   if (!want_depth) truth->depth_m.release();
   truth->labels.clear();
   if (want_segmentation || want_labels) {
-    RenderSegmentation(view, want_segmentation ? &truth->object_id : &object_id_scratch_,
-                       timings);
+    RenderSegmentation(view, want_segmentation ? &truth->object_id : &object_id_scratch_, timings);
   }
   if (!want_segmentation) truth->object_id.release();
   if (want_labels) MakeLabels(d, view, visible, request.visibility, truth, timings);
@@ -163,8 +162,7 @@ void SceneRenderer::UpdateScene(mjData* d, const CameraView& view,
   int kept = 0;
   for (int i = 0; i < scn_.ngeom; ++i) {
     const mjvGeom& geom = scn_.geoms[i];
-    const bool model_geom = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 &&
-                            geom.objid < m_->ngeom;
+    const bool model_geom = geom.objtype == mjOBJ_GEOM && geom.objid >= 0 && geom.objid < m_->ngeom;
     const int object = model_geom ? object_of_geom_[geom.objid] : -1;
     if (object >= 0 && !visible[object]) continue;
     // Planes and height fields are unbounded or large: always kept.
@@ -242,7 +240,7 @@ void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_i
   // skybox, shadows or reflections: each pixel is exactly one geom's colour.
   Draw(view, /*segmentation=*/true, timings);
   Read(Viewport(view), seg_.data(), nullptr, timings);
-  for (PixelStats& s : stats_) s = PixelStats{};
+  std::fill(stats_.begin(), stats_.end(), PixelStats{});
   DecodeSegmentation(seg_.data(), view.width, view.height, label_of_color_, object_id, &stats_);
   timings->segmentation_ms = segmentation_time.ms();
 }

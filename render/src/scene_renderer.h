@@ -102,8 +102,7 @@ class SceneRenderer {
   void Draw(const CameraView& view, bool segmentation, RenderTimings* timings);
   // Reads back a rectangle (OpenGL convention: rows from the bottom).
   void Read(const mjrRect& rect, unsigned char* rgb, float* depth, RenderTimings* timings);
-  void RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* depth_m,
-                   RenderTimings* timings);
+  void RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* depth_m, RenderTimings* timings);
   void RenderSegmentation(const CameraView& view, cv::Mat* object_id, RenderTimings* timings);
   // Pixels object `index` covers with every other geom removed from the
   // scene; the scene must have been saved with SaveScene (labels.cc).
@@ -117,8 +116,8 @@ class SceneRenderer {
   const mjModel* m_;
   std::vector<sim::ObjectInfo> objects_;
   int max_label_id_ = 0;
-  std::vector<int> object_of_geom_;        // per model geom: index in objects_, -1 if none
-  std::vector<int> object_of_scene_geom_;  // per scene geom of this frame, likewise
+  std::vector<int> object_of_geom_;            // per model geom: index in objects_, -1 if none
+  std::vector<int> object_of_scene_geom_;      // per scene geom of this frame, likewise
   std::vector<std::uint16_t> label_of_color_;  // segid + 1 -> label id, this frame
   std::vector<PixelStats> stats_;              // per label id, this frame
 
@@ -127,13 +126,13 @@ class SceneRenderer {
   mjvCamera cam_;
   mjrContext con_;
   std::optional<ViewFrustum> frustum_;  // this frame's
-  std::vector<mjvGeom> scene_geoms_;  // the full scene, kept during unoccluded passes
+  std::vector<mjvGeom> scene_geoms_;    // the full scene, kept during unoccluded passes
   int scene_ngeom_ = 0;
 
-  std::vector<unsigned char> rgb_;   // colour read-back, off-screen size
-  std::vector<float> depth_;         // depth read-back, off-screen size
-  std::vector<unsigned char> seg_;   // segmentation read-back, off-screen size
-  cv::Mat object_id_scratch_;        // decoded segmentation when the caller wants none
+  std::vector<unsigned char> rgb_;  // colour read-back, off-screen size
+  std::vector<float> depth_;        // depth read-back, off-screen size
+  std::vector<unsigned char> seg_;  // segmentation read-back, off-screen size
+  cv::Mat object_id_scratch_;       // decoded segmentation when the caller wants none
 };
 
 }  // namespace uavtb::render::internal

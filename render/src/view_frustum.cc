@@ -46,10 +46,8 @@ ViewFrustum::ViewFrustum(const CameraModel& camera, const Vec3& p_world_cam,
 bool ViewFrustum::MayShow(const Vec3& centre_world, double radius) const {
   const Vec3 c = ToCamera(centre_world);
   if (c.z() + radius < znear_m_ || c.z() - radius > zfar_m_) return false;
-  for (const Vec3* n : {&n_left_, &n_right_, &n_top_, &n_bottom_}) {
-    if (n->dot(c) > radius) return false;
-  }
-  return true;
+  const auto outside = [&](const Vec3& n) { return n.dot(c) > radius; };
+  return !(outside(n_left_) || outside(n_right_) || outside(n_top_) || outside(n_bottom_));
 }
 
 cv::Rect ViewFrustum::ImageBounds(const Vec3& centre_world, double radius) const {

@@ -42,76 +42,82 @@ constexpr Range kUnit = Closed(0, 1);
 constexpr Range kRate = AboveUpTo(0, 1000);
 
 // Gains may be zero (kd_vel_z is by default); limits, speeds and radii may not.
-using AutopilotField = Field<sim::AutopilotOptions, double>;
-constexpr AutopilotField kAutopilotFields[] = {
-    {"kp_pos", &sim::AutopilotOptions::kp_pos, kPositive},
-    {"max_speed_xy", &sim::AutopilotOptions::max_speed_xy, kPositive},
-    {"max_speed_z", &sim::AutopilotOptions::max_speed_z, kPositive},
-    {"kp_vel_xy", &sim::AutopilotOptions::kp_vel_xy, kPositive},
-    {"ki_vel_xy", &sim::AutopilotOptions::ki_vel_xy, kNonNegative},
-    {"kd_vel_xy", &sim::AutopilotOptions::kd_vel_xy, kNonNegative},
-    {"kp_vel_z", &sim::AutopilotOptions::kp_vel_z, kPositive},
-    {"ki_vel_z", &sim::AutopilotOptions::ki_vel_z, kNonNegative},
-    {"kd_vel_z", &sim::AutopilotOptions::kd_vel_z, kNonNegative},
-    {"max_accel_xy", &sim::AutopilotOptions::max_accel_xy, kPositive},
-    {"max_tilt_deg", &sim::AutopilotOptions::max_tilt_deg, Exclusive(0, 90)},
-    {"integrator_limit", &sim::AutopilotOptions::integrator_limit, kNonNegative},
-    {"kp_att_rp", &sim::AutopilotOptions::kp_att_rp, kPositive},
-    {"kp_att_yaw", &sim::AutopilotOptions::kp_att_yaw, kPositive},
-    {"max_rate_rp", &sim::AutopilotOptions::max_rate_rp, kPositive},
-    {"max_rate_yaw", &sim::AutopilotOptions::max_rate_yaw, kPositive},
-    {"kp_rate_rp", &sim::AutopilotOptions::kp_rate_rp, kPositive},
-    {"ki_rate_rp", &sim::AutopilotOptions::ki_rate_rp, kNonNegative},
-    {"kd_rate_rp", &sim::AutopilotOptions::kd_rate_rp, kNonNegative},
-    {"kp_rate_yaw", &sim::AutopilotOptions::kp_rate_yaw, kPositive},
-    {"ki_rate_yaw", &sim::AutopilotOptions::ki_rate_yaw, kNonNegative},
-    {"acceptance_radius_m", &sim::AutopilotOptions::acceptance_radius_m, kPositive},
+using sim::AutopilotOptions;
+constexpr Field<AutopilotOptions> kAutopilotFields[] = {
+    {"kp_pos", &AutopilotOptions::kp_pos, kPositive},
+    {"max_speed_xy", &AutopilotOptions::max_speed_xy, kPositive},
+    {"max_speed_z", &AutopilotOptions::max_speed_z, kPositive},
+    {"kp_vel_xy", &AutopilotOptions::kp_vel_xy, kPositive},
+    {"ki_vel_xy", &AutopilotOptions::ki_vel_xy, kNonNegative},
+    {"kd_vel_xy", &AutopilotOptions::kd_vel_xy, kNonNegative},
+    {"kp_vel_z", &AutopilotOptions::kp_vel_z, kPositive},
+    {"ki_vel_z", &AutopilotOptions::ki_vel_z, kNonNegative},
+    {"kd_vel_z", &AutopilotOptions::kd_vel_z, kNonNegative},
+    {"max_accel_xy", &AutopilotOptions::max_accel_xy, kPositive},
+    {"max_accel_z", &AutopilotOptions::max_accel_z, kPositive},
+    {"max_tilt_deg", &AutopilotOptions::max_tilt_deg, Exclusive(0, 80)},
+    {"integrator_limit", &AutopilotOptions::integrator_limit, kNonNegative},
+    {"drag_feedforward", &AutopilotOptions::drag_feedforward},
+    {"kp_att_rp", &AutopilotOptions::kp_att_rp, kPositive},
+    {"kp_att_yaw", &AutopilotOptions::kp_att_yaw, kPositive},
+    {"max_rate_rp", &AutopilotOptions::max_rate_rp, kPositive},
+    {"max_rate_yaw", &AutopilotOptions::max_rate_yaw, kPositive},
+    {"kp_rate_rp", &AutopilotOptions::kp_rate_rp, kPositive},
+    {"ki_rate_rp", &AutopilotOptions::ki_rate_rp, kNonNegative},
+    {"kd_rate_rp", &AutopilotOptions::kd_rate_rp, kNonNegative},
+    {"kp_rate_yaw", &AutopilotOptions::kp_rate_yaw, kPositive},
+    {"ki_rate_yaw", &AutopilotOptions::ki_rate_yaw, kNonNegative},
+    {"rate_integrator_limit", &AutopilotOptions::rate_integrator_limit, kNonNegative},
+    {"acceptance_radius_m", &AutopilotOptions::acceptance_radius_m, kPositive},
+    {"lookahead_s", &AutopilotOptions::lookahead_s, kPositive},
+    {"path_yaw_rate", &AutopilotOptions::path_yaw_rate, kPositive},
 };
 
-using DetectorField = Field<perception::ColorBlobOptions, int>;
-constexpr DetectorField kDetectorFields[] = {
-    {"h_min", &perception::ColorBlobOptions::h_min, Closed(0, 179)},
-    {"h_max", &perception::ColorBlobOptions::h_max, Closed(0, 179)},
-    {"s_min", &perception::ColorBlobOptions::s_min, Closed(0, 255)},
-    {"s_max", &perception::ColorBlobOptions::s_max, Closed(0, 255)},
-    {"v_min", &perception::ColorBlobOptions::v_min, Closed(0, 255)},
-    {"v_max", &perception::ColorBlobOptions::v_max, Closed(0, 255)},
-    {"min_area_px", &perception::ColorBlobOptions::min_area_px, AtLeast(1)},
-    {"morph_kernel_px", &perception::ColorBlobOptions::morph_kernel_px, kNonNegative},
-    {"merge_gap_px", &perception::ColorBlobOptions::merge_gap_px, kNonNegative},
+using perception::ColorBlobOptions;
+constexpr Field<ColorBlobOptions> kDetectorFields[] = {
+    {"h_min", &ColorBlobOptions::h_min, Closed(0, 179)},
+    {"h_max", &ColorBlobOptions::h_max, Closed(0, 179)},
+    {"s_min", &ColorBlobOptions::s_min, Closed(0, 255)},
+    {"s_max", &ColorBlobOptions::s_max, Closed(0, 255)},
+    {"v_min", &ColorBlobOptions::v_min, Closed(0, 255)},
+    {"v_max", &ColorBlobOptions::v_max, Closed(0, 255)},
+    {"min_area_px", &ColorBlobOptions::min_area_px, AtLeast(1)},
+    {"morph_kernel_px", &ColorBlobOptions::morph_kernel_px, Closed(0, 31)},
+    {"merge_gap_px", &ColorBlobOptions::merge_gap_px, Closed(0, 100)},
+    {"subpixel_edges", &ColorBlobOptions::subpixel_edges},
+    {"edge_level", &ColorBlobOptions::edge_level, Exclusive(0, 1)},
 };
 
-using TrackerField = Field<perception::LeaderTrackerOptions, double>;
-constexpr TrackerField kTrackerFields[] = {
-    {"leader_span_m", &perception::LeaderTrackerOptions::leader_span_m, kPositive},
-    {"leader_rotor_radius_m", &perception::LeaderTrackerOptions::leader_rotor_radius_m,
-     kNonNegative},
-    {"width_correction_px", &perception::LeaderTrackerOptions::width_correction_px, Closed(-2, 2)},
-    {"bearing_sigma_px", &perception::LeaderTrackerOptions::bearing_sigma_px, kPositive},
-    {"size_sigma_px", &perception::LeaderTrackerOptions::size_sigma_px, kPositive},
-    {"accel_sigma", &perception::LeaderTrackerOptions::accel_sigma, kPositive},
-    {"init_speed_sigma", &perception::LeaderTrackerOptions::init_speed_sigma, kPositive},
-    {"coast_s", &perception::LeaderTrackerOptions::coast_s, kNonNegative},
-    {"gate_sigma", &perception::LeaderTrackerOptions::gate_sigma, kPositive},
-    {"min_heading_speed", &perception::LeaderTrackerOptions::min_heading_speed, kNonNegative},
+using perception::LeaderTrackerOptions;
+constexpr Field<LeaderTrackerOptions> kTrackerFields[] = {
+    {"leader_span_m", &LeaderTrackerOptions::leader_span_m, kPositive},
+    {"quad_x_aspect", &LeaderTrackerOptions::quad_x_aspect},
+    {"leader_rotor_radius_m", &LeaderTrackerOptions::leader_rotor_radius_m, kNonNegative},
+    {"width_correction_px", &LeaderTrackerOptions::width_correction_px, Closed(-2, 2)},
+    {"bearing_sigma_px", &LeaderTrackerOptions::bearing_sigma_px, kPositive},
+    {"size_sigma_px", &LeaderTrackerOptions::size_sigma_px, kPositive},
+    {"accel_sigma", &LeaderTrackerOptions::accel_sigma, kPositive},
+    {"init_speed_sigma", &LeaderTrackerOptions::init_speed_sigma, kPositive},
+    {"coast_s", &LeaderTrackerOptions::coast_s, kNonNegative},
+    {"gate_sigma", &LeaderTrackerOptions::gate_sigma, kPositive},
+    {"min_heading_speed", &LeaderTrackerOptions::min_heading_speed, kNonNegative},
 };
-constexpr std::string_view kTrackerBoolKey = "quad_x_aspect";
 
-using FormationField = Field<control::FormationOptions, double>;
-constexpr FormationField kGainFields[] = {
-    {"kp", &control::FormationOptions::kp, kPositive},
-    {"ki", &control::FormationOptions::ki, kNonNegative},
-    {"kd", &control::FormationOptions::kd, kNonNegative},
-    {"kff", &control::FormationOptions::kff, kNonNegative},
+using control::FormationOptions;
+constexpr Field<FormationOptions> kGainFields[] = {
+    {"kp", &FormationOptions::kp, kPositive},
+    {"ki", &FormationOptions::ki, kNonNegative},
+    {"kd", &FormationOptions::kd, kNonNegative},
+    {"kff", &FormationOptions::kff, kNonNegative},
 };
-constexpr FormationField kLimitFields[] = {
-    {"integrator", &control::FormationOptions::integrator_limit, kNonNegative},
-    {"max_speed", &control::FormationOptions::max_speed, kPositive},
-    {"max_climb", &control::FormationOptions::max_climb, kPositive},
-    {"max_extrapolation_s", &control::FormationOptions::max_extrapolation_s, kNonNegative},
+constexpr Field<FormationOptions> kLimitFields[] = {
+    {"integrator", &FormationOptions::integrator_limit, kNonNegative},
+    {"max_speed", &FormationOptions::max_speed, kPositive},
+    {"max_climb", &FormationOptions::max_climb, kPositive},
+    {"max_extrapolation_s", &FormationOptions::max_extrapolation_s, kNonNegative},
 };
-constexpr FormationField kLostFields[] = {
-    {"hold_s", &control::FormationOptions::lost_hold_s, kNonNegative},
+constexpr Field<FormationOptions> kLostFields[] = {
+    {"hold_s", &FormationOptions::lost_hold_s, kNonNegative},
 };
 
 Keys Views(const std::vector<std::string>& names) { return Keys(names.begin(), names.end()); }
@@ -346,9 +352,7 @@ class Parser {
     perception::ColorBlobPipelineOptions& o = p.color_blob;
     ReadFields(*m, "detector", kDetectorFields, o.detector);
     CheckOptions(*m, "detector", o.detector.Validate());
-    if (auto t = ReadFields(*m, "tracker", kTrackerFields, o.tracker, {kTrackerBoolKey})) {
-      t->Read(kTrackerBoolKey, o.tracker.quad_x_aspect);
-    }
+    ReadFields(*m, "tracker", kTrackerFields, o.tracker);
     CheckOptions(*m, "tracker", o.tracker.Validate());
     if (!doc_.failed() && !o.Validate().ok()) block.Fail(o.Validate().message());
     return p;

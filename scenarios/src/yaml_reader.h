@@ -19,7 +19,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "uavtb/core/status.h"
@@ -141,25 +143,36 @@ class Map {
 };
 
 // An options struct field set by its key in a scenario (a table of these
-// lists a block's keys, ranges and targets in one place).
-template <class Options, class T>
+// lists a block's keys, ranges and targets in one place). `range` applies to
+// numbers only.
+template <class Options>
 struct Field {
   std::string_view key;
-  T Options::*member;
-  Range range;
+  std::variant<double Options::*, int Options::*, bool Options::*> member;
+  Range range = kAnyNumber;
 };
 
-// Opens block `key` of `parent` (if present) with the fields' keys plus
-// `extra`, and reads every field that is given.
-template <class Options, class T, std::size_t N>
+// Opens block `key` of `parent` (if present) with the fields' keys and reads
+// every field that is given.
+template <class Options, std::size_t N>
 std::optional<Map> ReadFields(const Map& parent, std::string_view key,
-                              const Field<Options, T> (&fields)[N], Options& out, Keys extra = {}) {
+                              const Field<Options> (&fields)[N], Options& out) {
   const std::optional<Value> block = parent.Get(key);
   if (!block) return std::nullopt;
-  for (const auto& f : fields) extra.push_back(f.key);
-  std::optional<Map> m = Map::Open(*block, extra);
-  if (m) {
-    for (const auto& f : fields) m->Read(f.key, out.*(f.member), f.range);
+  Keys keys;
+  for (const auto& f : fields) keys.push_back(f.key);
+  std::optional<Map> m = Map::Open(*block, keys);
+  if (!m) return m;
+  for (const auto& f : fields) {
+    std::visit(
+        [&](auto member) {
+          if constexpr (std::is_same_v<decltype(member), bool Options::*>) {
+            m->Read(f.key, out.*member);
+          } else {
+            m->Read(f.key, out.*member, f.range);
+          }
+        },
+        f.member);
   }
   return m;
 }

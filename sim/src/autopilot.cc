@@ -68,7 +68,8 @@ Status AutopilotOptions::Validate() const {
       {kp_rate_yaw, "kp_rate_yaw"},
       {acceptance_radius_m, "acceptance_radius_m"},
       {lookahead_s, "lookahead_s"},
-      {path_yaw_rate, "path_yaw_rate"}};
+      {path_yaw_rate, "path_yaw_rate"},
+      {path_decel, "path_decel"}};
   for (const auto& [value, name] : positive) {
     if (Status s = Positive(value, name); !s.ok()) return s;
   }
@@ -98,6 +99,7 @@ void Autopilot::SetPath(std::vector<Waypoint> path) {
   }
   mode_ = Mode::kPath;
   path_start_pending_ = true;
+  have_prev_v_sp_ = false;
 }
 
 void Autopilot::SetVelocitySetpoint(const Vec3& v_world, double yaw_rad) {
@@ -110,13 +112,28 @@ void Autopilot::SetPositionSetpoint(const Vec3& p_world, double yaw_rad) {
   mode_ = Mode::kPosition;
   p_sp_ = p_world;
   yaw_sp_ = yaw_rad;
+  have_prev_v_sp_ = false;  // the setpoint jumps: no derivative across it
 }
 
 std::array<double, 4> Autopilot::Update(const VehicleState& ego, double dt) {
   dt = std::max(dt, 1e-4);
   yaw_rate_ff_ = 0.0;
   const Vec3 v_sp = VelocitySetpoint(ego, dt);
-  const Vec3 a_sp = VelocityLoop(v_sp, ego, dt);
+  // Feed forward the rate of change of the autopilot's own velocity setpoint
+  // (position law: -kp v while unsaturated; path: the centripetal
+  // acceleration in turns): the velocity loop then does not lag behind its
+  // guidance, and the integrator sees no transient error to wind up on. An
+  // external velocity setpoint is a step, not a trajectory: no feed-forward.
+  Vec3 a_ff_world = Vec3::Zero();
+  if (mode_ != Mode::kVelocity && have_prev_v_sp_) {
+    v_sp_dot_filtered_ += LowPassGain(dt) * ((v_sp - prev_v_sp_) / dt - v_sp_dot_filtered_);
+    a_ff_world = v_sp_dot_filtered_;
+  } else {
+    v_sp_dot_filtered_.setZero();
+  }
+  prev_v_sp_ = v_sp;
+  have_prev_v_sp_ = true;
+  const Vec3 a_sp = VelocityLoop(v_sp, a_ff_world, ego, dt);
 
   // Thrust vector; the collective is its projection on the current thrust
   // axis, so a vehicle still tilting does not climb or sink (as PX4 does).
@@ -149,7 +166,11 @@ Vec3 Autopilot::VelocitySetpoint(const VehicleState& ego, double dt) {
     case Mode::kPosition:
       break;
   }
-  return SaturateXyZ(opt_.kp_pos * (p_sp_ - ego.p_world), opt_.max_speed_xy, opt_.max_speed_z);
+  return PositionLaw(p_sp_, ego);
+}
+
+Vec3 Autopilot::PositionLaw(const Vec3& p_sp, const VehicleState& ego) const {
+  return SaturateXyZ(opt_.kp_pos * (p_sp - ego.p_world), opt_.max_speed_xy, opt_.max_speed_z);
 }
 
 Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
@@ -175,7 +196,7 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
   }
   if (active_wp_ >= n) {  // finished: hold the last waypoint
     p_sp_ = path_.back().p_world;
-    return SaturateXyZ(opt_.kp_pos * (p_sp_ - p), opt_.max_speed_xy, opt_.max_speed_z);
+    return PositionLaw(p_sp_, ego);
   }
 
   // Carrot: the point a look-ahead distance further along the polyline than
@@ -203,8 +224,10 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
   }
   const Vec3 to_carrot = carrot - p;
   const Vec3 dir = to_carrot.norm() > 1e-6 ? Vec3(to_carrot.normalized()) : Vec3::Zero();
-  // Cruise at the leg's speed; slow down only for the last waypoint.
-  const double speed_cmd = std::min(speed, opt_.kp_pos * left_m);
+  // Cruise at the leg's speed; brake for the last waypoint at a constant
+  // deceleration (v = sqrt(2 a d)), then let the position law finish.
+  const double speed_cmd = std::min(
+      {speed, std::sqrt(2.0 * opt_.path_decel * left_m), opt_.kp_pos * left_m});
   const Vec3 v_sp = SaturateXyZ(speed_cmd * dir, opt_.max_speed_xy, opt_.max_speed_z);
 
   // Heading follows the direction of travel, rate limited and fed forward.
@@ -218,7 +241,8 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
   return v_sp;
 }
 
-Vec3 Autopilot::VelocityLoop(const Vec3& v_sp, const VehicleState& ego, double dt) {
+Vec3 Autopilot::VelocityLoop(const Vec3& v_sp, const Vec3& a_ff_world, const VehicleState& ego,
+                             double dt) {
   const Vec3 kp(opt_.kp_vel_xy, opt_.kp_vel_xy, opt_.kp_vel_z);
   const Vec3 ki(opt_.ki_vel_xy, opt_.ki_vel_xy, opt_.ki_vel_z);
   const Vec3 kd(opt_.kd_vel_xy, opt_.kd_vel_xy, opt_.kd_vel_z);
@@ -231,7 +255,8 @@ Vec3 Autopilot::VelocityLoop(const Vec3& v_sp, const VehicleState& ego, double d
     a_drag = (params_.drag_linear * v_sp + params_.drag_quadratic * v_sp.norm() * v_sp) /
              params_.mass_kg;
   }
-  const Vec3 a = kp.cwiseProduct(e) + vel_integral_ - kd.cwiseProduct(v_dot_filtered_) + a_drag;
+  const Vec3 a =
+      kp.cwiseProduct(e) + vel_integral_ - kd.cwiseProduct(v_dot_filtered_) + a_drag + a_ff_world;
 
   // Vertical first; the horizontal part gets what the tilt limit leaves.
   Vec3 a_sat = a;
@@ -259,14 +284,16 @@ Vec3 Autopilot::AttitudeLoop(const Vec3& z_world_sp, const VehicleState& ego) co
   const Mat3 R_world_body = q.toRotationMatrix();
   const Vec3 z_world_body = R_world_body.col(2);
 
-  // Desired attitude: thrust axis z_world_sp, heading yaw_sp_.
-  const Vec3 x_heading(std::cos(yaw_sp_), std::sin(yaw_sp_), 0.0);
-  Vec3 y_sp = z_world_sp.cross(x_heading);
-  if (y_sp.norm() < 1e-6) y_sp = R_world_body.col(1);
-  y_sp.normalize();
+  // Desired attitude: thrust axis z_world_sp and the body x axis in the
+  // vertical plane of the heading, so that its ZYX yaw is exactly yaw_sp_
+  // whichever way the thrust leans.
+  const Vec3 y_heading(-std::sin(yaw_sp_), std::cos(yaw_sp_), 0.0);
+  Vec3 x_sp = y_heading.cross(z_world_sp);
+  if (x_sp.norm() < 1e-6) x_sp = R_world_body.col(0);  // thrust horizontal: unreachable
+  x_sp.normalize();
   Mat3 R_world_sp;
-  R_world_sp.col(0) = y_sp.cross(z_world_sp);
-  R_world_sp.col(1) = y_sp;
+  R_world_sp.col(0) = x_sp;
+  R_world_sp.col(1) = z_world_sp.cross(x_sp);
   R_world_sp.col(2) = z_world_sp;
   const Quat q_world_sp(R_world_sp);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <regex>
 
 #include "mjcf_composer.h"
 #include "uavtb/core/frames.h"
@@ -36,10 +37,31 @@ void ReportLoadWarning(const char* text) {
   if (text[0] != '\0') OnMujocoWarning(text);
 }
 
-std::string Trimmed(const char* text) {
-  std::string s(text);
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  return s;
+// MuJoCo's messages span lines and spell the line number three ways ("line
+// 3", "Line number=3", "line = 3"); make them one "file:line: message" line.
+std::string FormatMujocoError(const std::string& file, const char* raw) {
+  std::string message = std::regex_replace(std::string(raw), std::regex(R"(\s*\n\s*)"), "; ");
+  message = std::regex_replace(message, std::regex(R"(^(; )+|(; )+$)"), "");
+  message = std::regex_replace(message, std::regex(":; "), ": ");
+  std::smatch line;
+  if (std::regex_search(message, line, std::regex(R"([Ll]ine(?: number)?\s*=?\s*(\d+))"))) {
+    return file + ":" + line[1].str() + ": " + message;
+  }
+  return file + ": " + message;
+}
+
+// The text of line `line` (1-based) of `text`, for errors in composed MJCF.
+std::string LineOf(const std::string& text, int line) {
+  size_t begin = 0;
+  for (int i = 1; i < line && begin != std::string::npos; ++i) {
+    begin = text.find('\n', begin);
+    if (begin != std::string::npos) ++begin;
+  }
+  if (begin == std::string::npos) return "";
+  const size_t end = text.find('\n', begin);
+  const std::string s = text.substr(begin, end == std::string::npos ? end : end - begin);
+  const size_t first = s.find_first_not_of(" \t");
+  return first == std::string::npos ? "" : s.substr(first);
 }
 
 // Compiles the base world on its own so that its errors point into its file.
@@ -50,7 +72,7 @@ Status CheckWorldFile(const std::filesystem::path& world_file) {
   }
   char error[1024] = "";
   mjModel* m = mj_loadXML(world_file.c_str(), nullptr, error, sizeof error);
-  if (m == nullptr) return Status::Error(world_file.string() + ": " + Trimmed(error));
+  if (m == nullptr) return Status::Error(FormatMujocoError(world_file.string(), error));
   ReportLoadWarning(error);
   mj_deleteModel(m);
   return Status::Ok();
@@ -69,7 +91,7 @@ StatusOr<mjModel*> LoadFromString(const std::string& xml) {
   char error[1024] = "";
   mjModel* m = mj_loadXML(kScenarioFileName, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
-  if (m == nullptr) return Status::Error(Trimmed(error));
+  if (m == nullptr) return Status::Error(FormatMujocoError(kScenarioFileName, error));
   ReportLoadWarning(error);
   return m;
 }
@@ -112,6 +134,9 @@ Quat CameraQuatInBody(const Vec3& rpy_deg) {
 StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
   InstallWarningHandler();
   if (Status s = internal::ValidateWorldSpec(spec); !s.ok()) return s;
+  if (spec.wind) {
+    if (Status s = spec.wind->Validate(); !s.ok()) return Status::Error("wind: " + s.message());
+  }
   const Tick timestep = FromSeconds(spec.timestep_s);
   if (timestep <= 0 || std::abs(ToSeconds(timestep) - spec.timestep_s) > 1e-12) {
     return Status::Error("timestep_s must be a whole number of microseconds");
@@ -127,9 +152,16 @@ StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
 
   StatusOr<mjModel*> model = LoadFromString(mjcf.value());
   if (!model.ok()) {
-    // The world compiled alone, so the fault is in the template or the spec.
-    return Status::Error("composed scenario (world " + spec.world_file.string() + ", template " +
-                         spec.vehicle_template.string() + "): " + model.status().message());
+    // The world compiled alone, so the fault is in the template or the spec;
+    // quote the composed line, as the composed text is not kept on failure.
+    const std::string& message = model.status().message();
+    std::smatch line;
+    std::string quote;
+    if (std::regex_search(message, line, std::regex(R"(^scenario\.xml:(\d+):)"))) {
+      quote = " [composed line: " + LineOf(mjcf.value(), std::stoi(line[1].str())) + "]";
+    }
+    return Status::Error("vehicle template " + spec.vehicle_template.string() +
+                         " composed with " + spec.world_file.string() + ": " + message + quote);
   }
   std::unique_ptr<World> world(new World());
   world->spec_ = spec;
@@ -137,6 +169,7 @@ StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
   world->model_.reset(model.value());
   world->data_.reset(mj_makeData(world->model_.get()));
   world->timestep_ = timestep;
+  if (spec.wind) world->wind_.emplace(*spec.wind, spec.seed);
   if (Status s = world->Bind(); !s.ok()) return s;
 
   // Spawn every vehicle in trimmed hover (rotor thrust = weight / 4), so an
@@ -206,6 +239,7 @@ Status World::Bind() {
 void World::Step() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
+  if (wind_) wind_->Step(ToSeconds(timestep_));
   ApplyDrag();
   mj_step(m, d);
   time_ += timestep_;
@@ -222,9 +256,10 @@ void World::ApplyDrag() {
     const VehicleHandles& h = handles_[v];
     const QuadrotorParams& p = spec_.vehicles[v].params;
     const Vec3 v_world(d->qvel[h.qvel_adr], d->qvel[h.qvel_adr + 1], d->qvel[h.qvel_adr + 2]);
-    // Still air: linear (skin friction) plus quadratic (form) drag. Applied at
-    // the centre of mass, so it adds no torque.
-    const Vec3 f_world = -p.drag_linear * v_world - p.drag_quadratic * v_world.norm() * v_world;
+    // Linear (skin friction) plus quadratic (form) drag on the velocity
+    // relative to the air. Applied at the centre of mass: no torque.
+    const Vec3 v_air = v_world - wind_world();
+    const Vec3 f_world = -p.drag_linear * v_air - p.drag_quadratic * v_air.norm() * v_air;
     mjtNum* xfrc = d->xfrc_applied + 6 * h.body_id;
     for (int i = 0; i < 3; ++i) {
       xfrc[i] = f_world[i];

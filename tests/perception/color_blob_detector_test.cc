@@ -33,12 +33,12 @@ TEST(ColorBlobDetectorTest, FindsDiscAtItsPlaceAndSize) {
   const Detections dets = detector->Detect(MakeFrame(img));
   ASSERT_EQ(dets.size(), 1u);
   const Detection& d = dets[0];
-  const Vec2 box_centre(d.box.x + 0.5 * (d.box.width - 1), d.box.y + 0.5 * (d.box.height - 1));
-  EXPECT_NEAR(box_centre.x(), centre.x(), 0.6);
-  EXPECT_NEAR(box_centre.y(), centre.y(), 0.6);
+  const Vec2 box_centre(d.box.x + 0.5 * d.box.width, d.box.y + 0.5 * d.box.height);
+  EXPECT_NEAR(box_centre.x(), centre.x(), 0.25);  // sub-pixel edges
+  EXPECT_NEAR(box_centre.y(), centre.y(), 0.6);   // integer rows
   EXPECT_NEAR(d.centroid_px.x(), centre.x(), 0.3);
   EXPECT_NEAR(d.centroid_px.y(), centre.y(), 0.3);
-  EXPECT_NEAR(d.box.width, 14.0, 1.0);
+  EXPECT_NEAR(d.box.width, 14.0, 0.5);
   EXPECT_NEAR(d.box.height, 14.0, 1.0);
   const double disc_area = kPi * 7.0 * 7.0;
   EXPECT_NEAR(d.area_px, disc_area, 0.12 * disc_area);
@@ -51,8 +51,8 @@ TEST(ColorBlobDetectorTest, FindsLeaderAgainstGround) {
   testing::PaintQuadFromBehind(img, Vec2(500.4, 330.0), 12.0);
   const Detections dets = CreateColorBlobDetector({})->Detect(MakeFrame(img));
   ASSERT_EQ(dets.size(), 1u);
-  EXPECT_NEAR(dets[0].box.x + 0.5 * (dets[0].box.width - 1), 500.4, 0.6);
-  EXPECT_NEAR(dets[0].box.width, 12.0, 1.0);
+  EXPECT_NEAR(dets[0].box.x + 0.5 * dets[0].box.width, 500.4, 0.25);
+  EXPECT_NEAR(dets[0].box.width, 12.0, 0.6);
 }
 
 TEST(ColorBlobDetectorTest, IgnoresNonOrangeClutter) {
@@ -80,7 +80,7 @@ TEST(ColorBlobDetectorTest, MergesSplitRotorBlobs) {
   const Detections merged = CreateColorBlobDetector(opt)->Detect(MakeFrame(img));
   ASSERT_EQ(merged.size(), 2u);
   const Detection& near = merged[0].box.x < 300 ? merged[0] : merged[1];
-  EXPECT_NEAR(near.box.x, 198, 1.0);
+  EXPECT_NEAR(near.box.x, 198, 0.6);
   EXPECT_NEAR(near.box.width, 12, 1.0);
 
   opt.merge_gap_px = 0;

@@ -91,7 +91,7 @@ Detection QuantisedDetection(const Vec4& extent, Rng& rng, double dither_px) {
   const auto [x, w] = edges(extent[0], extent[2]);
   const auto [y, h] = edges(extent[1], extent[3]);
   Detection d;
-  d.box = cv::Rect2d(x, y, w, h);
+  d.box = cv::Rect2d(x - 0.5, y - 0.5, w, h);  // continuous edges of pixels x .. x + w - 1
   d.centroid_px = Vec2(x + 0.5 * (w - 1), y + 0.5 * (h - 1));
   d.area_px = w * h * 0.5;
   d.score = 0.5;

@@ -124,8 +124,9 @@ TEST(LeaderTrackerTest, ReinitialisesAfterLost) {
   for (int i = 0; i < 20; ++i, t += kFramePeriod) tracker.Update({}, scene.cam, scene.ego, t);
   ASSERT_EQ(tracker.Update({}, scene.cam, scene.ego, t).state, TrackState::kLost);
   t += kFramePeriod;
-  // The leader reappears far from where it was lost, outside any old gate.
-  scene.leader.p_world = Vec3(25, 8, 33);
+  // The leader reappears far from where it was lost, outside any old gate
+  // (nearly head-on, so its aspect and hence its span are as assumed).
+  scene.leader.p_world = Vec3(32, 1, 31);
   const LeaderEstimate est = tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
   EXPECT_EQ(est.state, TrackState::kTracked);
   EXPECT_TRUE(est.has_measurement);

@@ -9,7 +9,7 @@ namespace uavtb::perception::testing {
 cv::Mat SkyGroundImage(int width, int height, int horizon_row) {
   cv::Mat img(height, width, CV_8UC3);
   const cv::Vec3d sky_top(225, 170, 120), sky_horizon(215, 210, 205);  // BGR
-  const cv::Vec3b ground[4] = {{60, 125, 70}, {55, 85, 120}, {110, 110, 110}, {80, 140, 95}};
+  const cv::Vec3b ground[4] = {{60, 125, 70}, {70, 90, 120}, {110, 110, 110}, {80, 140, 95}};
   for (int r = 0; r < height; ++r) {
     auto* row = img.ptr<cv::Vec3b>(r);
     for (int c = 0; c < width; ++c) {
@@ -33,11 +33,11 @@ void AddStructures(cv::Mat& bgr, int horizon_row) {
   const int h = horizon_row;
   cv::rectangle(bgr, cv::Rect(40, h - 60, 50, 80), cv::Scalar(150, 150, 150), cv::FILLED);
   cv::rectangle(bgr, cv::Rect(120, h - 35, 70, 55), cv::Scalar(240, 240, 240), cv::FILLED);
-  cv::rectangle(bgr, cv::Rect(420, h - 45, 60, 65), cv::Scalar(60, 100, 150), cv::FILLED);
+  cv::rectangle(bgr, cv::Rect(420, h - 45, 60, 65), cv::Scalar(85, 110, 150), cv::FILLED);
   // A roof in a dull reddish brown: hue in the livery's band, low saturation.
   const cv::Point roof[3] = {{415, h - 45}, {450, h - 70}, {485, h - 45}};
-  cv::fillConvexPoly(bgr, roof, 3, cv::Scalar(70, 90, 150), cv::LINE_AA);
-  cv::rectangle(bgr, cv::Rect(540, h - 20, 30, 40), cv::Scalar(40, 60, 90), cv::FILLED);
+  cv::fillConvexPoly(bgr, roof, 3, cv::Scalar(85, 100, 150), cv::LINE_AA);
+  cv::rectangle(bgr, cv::Rect(540, h - 20, 30, 40), cv::Scalar(55, 70, 95), cv::FILLED);
 }
 
 void PaintAreaSampled(cv::Mat& bgr, const cv::Rect2d& bounds,

@@ -1,9 +1,10 @@
-# render_test: pure parts (camera model, pixel conversions) and SceneRenderer
-# on tiny MJCF models, no sim::World needed. The private headers under
-# render/src are included on purpose: SceneRenderer is the layer under test.
+# render_test: pure parts (camera model, pixel conversions, frustum),
+# SceneRenderer on tiny MJCF models (no sim::World), and Renderer on a real
+# World. The private headers under render/src are included on purpose:
+# SceneRenderer is the layer most tests exercise.
 uavtb_add_test(render_test
   SOURCES camera_model_test.cc pixel_convert_test.cc scene_renderer_test.cc
-          view_frustum_test.cc
+          view_frustum_test.cc renderer_test.cc
   LIBS uavtb_render mujoco::mujoco opencv_core
   LABELS unit)
 target_include_directories(render_test PRIVATE ${UAVTB_SOURCE_DIR}/render/src)

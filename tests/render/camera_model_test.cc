@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "uavtb/core/frames.h"
+#include "uavtb/sim/world.h"
 
 namespace uavtb::render {
 namespace {
@@ -105,6 +106,17 @@ TEST(MountRotationTest, RollIsAboutTheOpticalAxisAfterPitchAndYaw) {
   const Mat3 R = MountRotation(Vec3(50, 15, -35));
   EXPECT_NEAR((R.transpose() * R - Mat3::Identity()).norm(), 0.0, 1e-12);
   EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+}
+
+TEST(MountRotationTest, AgreesWithTheMjcfCameraQuaternion) {
+  // sim writes <camera quat="CameraQuatInBody(rpy)">; MuJoCo cameras look
+  // along -z with +y up, so the OpenCV camera is that rotation * diag(1, -1, -1).
+  for (const Vec3& rpy :
+       {Vec3(0, 0, 0), Vec3(0, -90, 0), Vec3(0, 25, -40), Vec3(15, -10, 170), Vec3(-30, 45, 60)}) {
+    const Mat3 R_body_cvcam =
+        sim::CameraQuatInBody(rpy).toRotationMatrix() * Vec3(1, -1, -1).asDiagonal();
+    EXPECT_NEAR((R_body_cvcam - MountRotation(rpy)).norm(), 0.0, 1e-12) << rpy.transpose();
+  }
 }
 
 }  // namespace

@@ -38,8 +38,7 @@ TEST(PixelConvertTest, DepthIsLinearisedAndFlipped) {
     return static_cast<float>((1.0 / zn - 1.0 / z) / (1.0 / zn - 1.0 / zf));
   };
   // 2 x 2, bottom row first.
-  const std::vector<float> depth = {window_depth(0.1), window_depth(4.5), window_depth(20.0),
-                                    1.0f};
+  const std::vector<float> depth = {window_depth(0.1), window_depth(4.5), window_depth(20.0), 1.0f};
   cv::Mat depth_m;
   DepthBottomUpToMetres(depth.data(), 2, 2, zn, zf, &depth_m);
   ASSERT_EQ(depth_m.type(), CV_32FC1);
@@ -53,8 +52,8 @@ TEST(PixelConvertTest, SegmentationColoursDecodeToLabels) {
   // Colours are segid + 1 in r + 256 g + 65536 b.
   const std::vector<std::uint16_t> label_of_color = {0, 0, 7, 3};  // segid 0: ground
   const std::vector<unsigned char> rgb = {
-      0, 0, 0,  1, 0, 0,  2, 0, 0,  // bottom row: background, ground, label 7
-      3, 0, 0,  2, 0, 0,  0, 1, 0,  // top row: label 3, label 7, colour 256 (unknown)
+      0, 0, 0, 1, 0, 0, 2, 0, 0,  // bottom row: background, ground, label 7
+      3, 0, 0, 2, 0, 0, 0, 1, 0,  // top row: label 3, label 7, colour 256 (unknown)
   };
   cv::Mat object_id;
   std::vector<PixelStats> stats(8);

@@ -50,7 +50,7 @@ constexpr char kSceneXml[] = R"(
 )";
 
 constexpr int kRig = 1, kBall = 2, kPlate = 3, kScreen = 4;  // label ids
-const Vec3 kParked(0, 0, 200);  // out of every view the tests use
+const Vec3 kParked(0, 0, 200);                               // out of every view the tests use
 
 class SceneRendererTest : public testing::MujocoTest {
  protected:
@@ -182,9 +182,9 @@ TEST_F(SceneRendererTest, ImageIsTopDownWithLeftOnTheLeft) {
 }
 
 struct ProjectionCase {
-  Vec3 rpy_deg;       // mount
+  Vec3 rpy_deg;  // mount
   double body_yaw_deg;
-  Vec3 p_cam;         // ball centre in the camera frame
+  Vec3 p_cam;  // ball centre in the camera frame
 };
 
 TEST_F(SceneRendererTest, BallAppearsWhereTheCameraModelProjectsIt) {
@@ -196,8 +196,8 @@ TEST_F(SceneRendererTest, BallAppearsWhereTheCameraModelProjectsIt) {
       {Vec3(25, 10, -20), 120, Vec3(-0.5, -0.7, 4.5)},
   };
   for (const ProjectionCase& c : cases) {
-    SCOPED_TRACE(::testing::Message() << "rpy " << c.rpy_deg.transpose() << " p_cam "
-                                      << c.p_cam.transpose());
+    SCOPED_TRACE(::testing::Message()
+                 << "rpy " << c.rpy_deg.transpose() << " p_cam " << c.p_cam.transpose());
     SetRig(Vec3(1, -2, 0.5), Quat(Eigen::AngleAxisd(DegToRad(c.body_yaw_deg), Vec3::UnitZ())),
            c.rpy_deg);
     Place("ball", WorldFromCam(c.p_cam));
@@ -209,8 +209,8 @@ TEST_F(SceneRendererTest, BallAppearsWhereTheCameraModelProjectsIt) {
     const Vec2 centroid = Centroid(truth.object_id, kBall, &count);
     const Vec2 uv = *Camera().Project(c.p_cam);
     ASSERT_GT(count, 50);
-    EXPECT_LT((centroid - uv).norm(), 0.5) << "centroid " << centroid.transpose() << " projected "
-                                           << uv.transpose();
+    EXPECT_LT((centroid - uv).norm(), 0.5)
+        << "centroid " << centroid.transpose() << " projected " << uv.transpose();
     // The label's pose is the ball's in the OpenCV camera frame.
     const ObjectLabel* ball = Find(truth, kBall);
     ASSERT_NE(ball, nullptr);
@@ -243,9 +243,9 @@ TEST_F(SceneRendererTest, DepthIsDistanceAlongTheOpticalAxis) {
 
   // Plate: its front face is flat at z = 6 - 0.01 in the camera frame.
   const Vec2 uv_plate = *camera.Project(Vec3(-1.0, 0.2, 5.99));
-  EXPECT_NEAR(truth.depth_m.at<float>(static_cast<int>(uv_plate.y()),
-                                      static_cast<int>(uv_plate.x())),
-              5.99, 0.002);
+  EXPECT_NEAR(
+      truth.depth_m.at<float>(static_cast<int>(uv_plate.y()), static_cast<int>(uv_plate.x())), 5.99,
+      0.002);
   // Nothing drawn above the horizon (no skybox geometry): the far plane.
   EXPECT_NEAR(truth.depth_m.at<float>(5, 5), 50.0 * 2.0, 0.5);
 }

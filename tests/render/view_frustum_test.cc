@@ -46,12 +46,12 @@ TEST_F(ViewFrustumTest, ImageBoundsContainTheProjectedSphere) {
     // than the sphere's silhouette (about 2 f r / z).
     for (int i = 0; i < 200; ++i) {
       const double a = 0.1 * i, b = 0.37 * i;
-      const Vec3 s = p_cam + r * Vec3(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b),
-                                      std::sin(b));
+      const Vec3 s =
+          p_cam + r * Vec3(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
       const Vec2 uv = *camera_.Project(s);
       if (!camera_.InImage(uv)) continue;
-      EXPECT_TRUE(bounds.contains(cv::Point(static_cast<int>(std::lround(uv.x())),
-                                            static_cast<int>(std::lround(uv.y())))));
+      EXPECT_TRUE(bounds.contains(
+          cv::Point(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())))));
     }
     EXPECT_LT(bounds.width, 2.0 * camera_.fx() * r / (p_cam.z() - r) + 4);
   }

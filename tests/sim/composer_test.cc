@@ -201,8 +201,21 @@ TEST_F(ComposerTest, BrokenWorldErrorNamesFileAndLine) {
   const auto world = World::Create(spec);
   ASSERT_FALSE(world.ok());
   const std::string& msg = world.status().message();
-  EXPECT_EQ(msg.rfind(spec.world_file.string() + ": ", 0), 0u) << msg;
-  EXPECT_NE(msg.find("line 4"), std::string::npos) << msg;
+  EXPECT_EQ(msg.rfind(spec.world_file.string() + ":4: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("nonsense"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line";
+}
+
+TEST_F(ComposerTest, BrokenTemplateErrorNamesTemplateAndQuotesTheLine) {
+  WorldSpec spec = SpecWith(testing::kFlatWorld);
+  spec.vehicle_template = WriteFile("bad_vehicle.xml", R"(<mujoco><worldbody>
+    <body name="{{name}}/base" pos="{{pos}}"><freejoint/><geom size="0.1" material="nope"/></body>
+  </worldbody></mujoco>)");
+  const auto world = World::Create(spec);
+  ASSERT_FALSE(world.ok());
+  const std::string& msg = world.status().message();
+  EXPECT_NE(msg.find("bad_vehicle.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("material=\"nope\""), std::string::npos) << msg;
 }
 
 TEST_F(ComposerTest, UnknownTemplatePlaceholderNamesTemplate) {

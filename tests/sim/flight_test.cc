@@ -52,6 +52,30 @@ TEST_F(FlightTest, HoverHolds30mAndMassIsNominal) {
   }
 }
 
+// The velocity integrator is what holds position against a steady wind the
+// autopilot does not know about (its drag feed-forward assumes still air).
+TEST_F(FlightTest, HoverHoldsPositionInSteadyWind) {
+  WorldSpec spec = SpecWith(testing::kFlatWorld);
+  WindOptions wind;
+  wind.mean_world = Vec3(4.0, -2.0, 0.0);
+  wind.gust_sigma_xy = 0.3;
+  wind.gust_sigma_z = 0.1;
+  spec.wind = wind;
+  spec.seed = 7;
+  auto world = MakeWorld(spec);
+  ASSERT_TRUE(world);
+  Autopilot ap = MakeAutopilot();
+  const FlightLog log = Fly(*world, ap, 20.0);
+  double max_error_late = 0.0;
+  for (size_t i = 0; i < log.t_s.size(); ++i) {
+    if (log.t_s[i] > 10.0) {
+      max_error_late = std::max(max_error_late, (log.state[i].p_world - Vec3(0, 0, 30)).norm());
+    }
+  }
+  RecordProperty("max_error_m", std::to_string(max_error_late));
+  EXPECT_LT(max_error_late, 0.5);
+}
+
 TEST_F(FlightTest, HorizontalPositionStep) {
   Autopilot ap = MakeAutopilot();
   ap.SetPositionSetpoint(Vec3(5, 0, 30), 0.0);
@@ -108,8 +132,9 @@ TEST_F(FlightTest, HugeStepRespectsSpeedAndTiltLimits) {
   Autopilot ap = MakeAutopilot();
   ap.SetPositionSetpoint(Vec3(150, -100, 40), 0.0);
   const FlightLog log = Fly(*world_, ap, 25.0);
-  double max_speed = 0.0, max_tilt = 0.0, max_vz = 0.0;
+  double max_speed = 0.0, max_tilt = 0.0, max_vz = 0.0, max_yaw = 0.0;
   for (const VehicleState& s : log.state) {
+    max_yaw = std::max(max_yaw, std::abs(YawOf(s.q_world_body)));
     max_speed = std::max(max_speed, s.v_world.head<2>().norm());
     max_vz = std::max(max_vz, std::abs(s.v_world.z()));
     max_tilt = std::max(max_tilt, TiltDeg(s));
@@ -120,6 +145,8 @@ TEST_F(FlightTest, HugeStepRespectsSpeedAndTiltLimits) {
   EXPECT_GT(max_speed, 0.9 * options_.max_speed_xy) << "the limit, not the gains, set the speed";
   EXPECT_LE(max_vz, 1.05 * options_.max_speed_z);
   EXPECT_LE(max_tilt, options_.max_tilt_deg + 5.0);
+  // Leaning sideways to the heading must not turn the heading.
+  EXPECT_LT(RadToDeg(max_yaw), 5.0);
   EXPECT_LT((log.state.back().p_world - Vec3(150, -100, 40)).norm(), 0.5);
 }
 
@@ -156,7 +183,8 @@ TEST_F(FlightTest, PathWithA40DegreeTurnAtCruiseSpeed) {
   ASSERT_GT(corner_passed_s, 0.0);
   EXPECT_EQ(ap.active_waypoint(), 2);
   EXPECT_LT((log.state.back().p_world - end).norm(), 0.5);
-  double min_speed = 1e9, max_speed = 0.0, max_yaw_err_leg2 = 0.0, max_cross_m = 0.0;
+  double min_speed = 1e9, max_speed = 0.0, max_cross_m = 0.0;
+  double max_yaw_err_leg1 = 0.0, max_yaw_err_leg2 = 0.0;
   for (size_t i = 0; i < log.t_s.size(); ++i) {
     const VehicleState& s = log.state[i];
     const double along_leg2 = (s.p_world - corner).dot(end - corner) / 80.0;
@@ -167,7 +195,7 @@ TEST_F(FlightTest, PathWithA40DegreeTurnAtCruiseSpeed) {
     }
     const double yaw = YawOf(s.q_world_body);
     if (log.t_s[i] < corner_passed_s - 1.0) {
-      EXPECT_LT(std::abs(yaw), DegToRad(3)) << "heading along leg 1 at t = " << log.t_s[i];
+      max_yaw_err_leg1 = std::max(max_yaw_err_leg1, std::abs(yaw));
       max_cross_m = std::max(max_cross_m, std::abs(s.p_world.y()));
     }
     if (log.t_s[i] > corner_passed_s + 3.0 && along_leg2 < 70.0) {
@@ -178,6 +206,7 @@ TEST_F(FlightTest, PathWithA40DegreeTurnAtCruiseSpeed) {
   RecordProperty("max_speed_mps", std::to_string(max_speed));
   EXPECT_GT(min_speed, 5.4);
   EXPECT_LT(max_speed, 6.6);
+  EXPECT_LT(RadToDeg(max_yaw_err_leg1), 1.0);
   EXPECT_LT(RadToDeg(max_yaw_err_leg2), 3.0);
   EXPECT_LT(max_cross_m, 0.3);
 }

@@ -7,6 +7,7 @@
 #include "sim_test_util.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/core/log.h"
+#include "uavtb/sim/wind.h"
 
 namespace uavtb::sim {
 namespace {
@@ -106,6 +107,48 @@ TEST_F(SimTest, DragDeceleratesAsModelled) {
   const double v_expected = a * v0 / ((a + b * v0) * std::exp(a * t_s / p.mass_kg) - b * v0);
   EXPECT_NEAR(world->EgoState(0).v_world.x(), v_expected, 0.02);
   EXPECT_LT(v_expected, 8.0) << "drag must be strong enough to matter";
+}
+
+// A steady wind drags a free body along until it moves with the air: the
+// drag acts on the air-relative velocity u = v - w, m du/dt = -(c1 + c2|u|) u.
+TEST_F(SimTest, MeanWindDragsAFreeBodyAlong) {
+  WorldSpec spec = SpecWith(testing::kZeroGravityWorld);
+  WindOptions calm_gusts;
+  calm_gusts.mean_world = Vec3(4.0, 0.0, 0.0);
+  calm_gusts.gust_sigma_xy = calm_gusts.gust_sigma_z = 0.0;
+  spec.wind = calm_gusts;
+  auto world = MakeWorld(spec);
+  ASSERT_TRUE(world);
+  world->SetMotorCommands(0, {0, 0, 0, 0});
+  const QuadrotorParams p;
+  const double t_s = 2.0, u0 = 4.0;  // air speed relative to the body at rest
+  while (ToSeconds(world->time()) < t_s - 1e-9) world->Step();
+  const double a = p.drag_linear, b = p.drag_quadratic;
+  const double u = a * u0 / ((a + b * u0) * std::exp(a * t_s / p.mass_kg) - b * u0);
+  EXPECT_NEAR(world->EgoState(0).v_world.x(), 4.0 - u, 0.02);
+  EXPECT_NEAR((world->wind_world() - calm_gusts.mean_world).norm(), 0.0, 1e-12);
+}
+
+TEST(WindModelTest, GustsAreSeededWithTheConfiguredSpread) {
+  WindOptions options;
+  options.mean_world = Vec3(1.0, 0.0, 0.0);
+  WindModel a(options, 42), b(options, 42), c(options, 43);
+  Vec3 sum = Vec3::Zero(), sum_sq = Vec3::Zero();
+  bool differs = false;
+  const int n = 200000;  // 400 s at 2 ms: over 100 correlation times
+  for (int i = 0; i < n; ++i) {
+    const Vec3 wa = a.Step(0.002);
+    ASSERT_EQ(wa, b.Step(0.002));
+    differs |= wa != c.Step(0.002);
+    sum += wa;
+    sum_sq += wa.cwiseProduct(wa);
+  }
+  EXPECT_TRUE(differs);
+  const Vec3 mean = sum / n;
+  const Vec3 sigma = (sum_sq / n - mean.cwiseProduct(mean)).cwiseSqrt();
+  EXPECT_NEAR(mean.x(), 1.0, 0.15);
+  EXPECT_NEAR(sigma.x(), options.gust_sigma_xy, 0.15);
+  EXPECT_NEAR(sigma.z(), options.gust_sigma_z, 0.06);
 }
 
 TEST_F(SimTest, HoverThrustHoldsAnUncontrolledSpawnBriefly) {

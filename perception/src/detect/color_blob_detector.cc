@@ -6,11 +6,11 @@
 // a blacked-out camera) costs one colour conversion, one threshold and one
 // pixel count.
 #include <algorithm>
-#include <array>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
+#include "detect/subpixel_extent.h"
 #include "uavtb/perception/detect/detector.h"
 
 namespace uavtb::perception {
@@ -41,11 +41,6 @@ int FindRoot(std::vector<int>& parent, int i) {
   }
   return i;
 }
-
-// A thin horizontal feature (a rotor disc seen nearly edge-on, ~1 px tall)
-// that straddles two rows is at most half covered in each; a column counts
-// when two vertically adjacent pixels together reach this coverage.
-constexpr double kPairAlpha = 0.75;
 
 struct Blob {
   cv::Rect box;       // pixel-index bounds (cv::Rect convention)
@@ -86,11 +81,7 @@ class ColorBlobDetector final : public Detector {
 
     const int n = cv::connectedComponentsWithStats(closed_roi, labels_, stats_, centroids_, 8,
                                                    CV_32S);
-    Detections dets = MergeAndScore(Components(n, roi.tl()));
-    if (opt_.unmix_edges) {
-      for (Detection& d : dets) d.box = cv::Rect2d(UnmixedBox(frame.image, cv::Rect(d.box)));
-    }
-    return dets;
+    return MergeAndScore(Components(n, roi.tl()), frame.image);
   }
 
  private:
@@ -122,7 +113,7 @@ class ColorBlobDetector final : public Detector {
   // Single-linkage grouping: components closer than merge_gap_px belong to one
   // object (transitively), so a vehicle whose rotors separate at range stays
   // one detection. The area filter applies to the merged group.
-  Detections MergeAndScore(const std::vector<Blob>& blobs) const {
+  Detections MergeAndScore(const std::vector<Blob>& blobs, const cv::Mat& bgr) const {
     const int n = static_cast<int>(blobs.size());
     std::vector<int> parent(n);
     for (int i = 0; i < n; ++i) parent[i] = i;
@@ -149,7 +140,14 @@ class ColorBlobDetector final : public Detector {
       if (!used[r] || groups[r].area_px < opt_.min_area_px) continue;
       const Blob& g = groups[r];
       Detection d;
-      d.box = cv::Rect2d(g.box);
+      // Integer bounds to continuous edges (pixel i covers [i - 0.5, i + 0.5]).
+      d.box = cv::Rect2d(g.box.x - 0.5, g.box.y - 0.5, g.box.width, g.box.height);
+      if (opt_.subpixel_edges) {
+        if (auto u = detail::SubpixelExtentX(bgr, mask_, closed_, g.box, opt_.edge_level)) {
+          d.box.x = u->x();
+          d.box.width = u->y() - u->x();
+        }
+      }
       d.area_px = g.area_px;
       d.centroid_px = g.sum_px / g.area_px;
       // Heuristic confidence: fill ratio of the box, discounted for blobs
@@ -161,100 +159,6 @@ class ColorBlobDetector final : public Detector {
     std::sort(out.begin(), out.end(),
               [](const Detection& a, const Detection& b) { return a.area_px > b.area_px; });
     return out;
-  }
-
-  // Box of the pixels at least half covered by the target, found by linear
-  // unmixing: an anti-aliased edge pixel is p = a * fg + (1 - a) * bg, so
-  // a = (p - bg).(fg - bg) / |fg - bg|^2. bg is the median colour of a ring
-  // two pixels outside the box, fg the mean of the thresholded pixels farthest
-  // from bg. Unlike the HSV threshold, whose effective coverage cut depends
-  // on the background (~0.65 on blue sky), the a >= 0.5 cut puts a straight
-  // edge where it is, so the box width is unbiased on any locally uniform
-  // background. Only pixels touching the closed mask can join.
-  cv::Rect UnmixedBox(const cv::Mat& bgr, const cv::Rect& box) const {
-    const cv::Rect frame_rect(0, 0, bgr.cols, bgr.rows);
-    const cv::Rect ring(box.x - 2, box.y - 2, box.width + 4, box.height + 4);
-    if ((ring & frame_rect) != ring) return box;  // at the border: no clean background
-    std::array<std::vector<int>, 3> bg_samples;
-    auto sample = [&](int x, int y) {
-      if (mask_.at<uchar>(y, x)) return;
-      const cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) bg_samples[k].push_back(p[k]);
-    };
-    for (int x = ring.x; x < ring.br().x; ++x) {
-      sample(x, ring.y);
-      sample(x, ring.br().y - 1);
-    }
-    for (int y = ring.y + 1; y < ring.br().y - 1; ++y) {
-      sample(ring.x, y);
-      sample(ring.br().x - 1, y);
-    }
-    if (bg_samples[0].size() < 8) return box;
-    cv::Vec3d bg;
-    for (int k = 0; k < 3; ++k) {
-      auto mid = bg_samples[k].begin() + bg_samples[k].size() / 2;
-      std::nth_element(bg_samples[k].begin(), mid, bg_samples[k].end());
-      bg[k] = *mid;
-    }
-
-    double max_dist2 = 0;
-    for (int y = box.y; y < box.br().y; ++y) {
-      for (int x = box.x; x < box.br().x; ++x) {
-        if (mask_.at<uchar>(y, x)) max_dist2 = std::max(max_dist2, Dist2(bgr, x, y, bg));
-      }
-    }
-    cv::Vec3d fg(0, 0, 0);
-    int n_fg = 0;
-    for (int y = box.y; y < box.br().y; ++y) {
-      for (int x = box.x; x < box.br().x; ++x) {
-        if (mask_.at<uchar>(y, x) && Dist2(bgr, x, y, bg) >= 0.81 * max_dist2) {
-          fg += cv::Vec3d(bgr.at<cv::Vec3b>(y, x));
-          ++n_fg;
-        }
-      }
-    }
-    fg /= n_fg;
-    const cv::Vec3d fg_bg = fg - bg;
-    const double contrast2 = fg_bg.dot(fg_bg);
-    if (contrast2 < 40.0 * 40.0) return box;  // target colour too close to its background
-
-    auto alpha = [&](int x, int y) {
-      if (!TouchesMask(x, y)) return 0.0;
-      const double a = (cv::Vec3d(bgr.at<cv::Vec3b>(y, x)) - bg).dot(fg_bg) / contrast2;
-      return std::clamp(a, 0.0, 1.0);
-    };
-    int x0 = box.x, y0 = box.y, x1 = box.br().x - 1, y1 = box.br().y - 1;
-    for (int x = ring.x + 1; x < ring.br().x - 1; ++x) {
-      double prev = 0;
-      for (int y = ring.y + 1; y < ring.br().y - 1; ++y) {
-        const double a = alpha(x, y);
-        if (a >= 0.5) {
-          y0 = std::min(y0, y);
-          y1 = std::max(y1, y);
-        }
-        if (a >= 0.5 || a + prev >= kPairAlpha) {
-          x0 = std::min(x0, x);
-          x1 = std::max(x1, x);
-        }
-        prev = a;
-      }
-    }
-    return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-  }
-
-  static double Dist2(const cv::Mat& bgr, int x, int y, const cv::Vec3d& bg) {
-    const cv::Vec3d d = cv::Vec3d(bgr.at<cv::Vec3b>(y, x)) - bg;
-    return d.dot(d);
-  }
-
-  // The pixel or one of its 8 neighbours is in the closed mask (callers stay
-  // one pixel inside the frame).
-  bool TouchesMask(int x, int y) const {
-    for (int dy = -1; dy <= 1; ++dy) {
-      const uchar* row = closed_.ptr<uchar>(y + dy);
-      if (row[x - 1] || row[x] || row[x + 1]) return true;
-    }
-    return false;
   }
 
   ColorBlobOptions opt_;
@@ -276,6 +180,10 @@ Status ColorBlobOptions::Validate() const {
   if (morph_kernel_px < 0 || morph_kernel_px > 31) {
     return Status::Error("color_blob: morph_kernel_px must be in [0, 31] (0 disables), got " +
                          std::to_string(morph_kernel_px));
+  }
+  if (!(edge_level > 0 && edge_level < 1)) {
+    return Status::Error("color_blob: edge_level must be in (0, 1), got " +
+                         std::to_string(edge_level));
   }
   if (merge_gap_px < 0 || merge_gap_px > 100) {
     return Status::Error("color_blob: merge_gap_px must be in [0, 100], got " +

@@ -41,9 +41,11 @@ CameraPose CameraPoseOf(const render::CameraModel& camera, const VehicleState& e
   return {R_world_body * camera.R_body_cam(), ego.p_world + R_world_body * camera.p_body_cam()};
 }
 
+// The blob reaches the first or last pixel row/column (box edges are
+// continuous: the first column spans [-0.5, 0.5]).
 bool TouchesBorder(const cv::Rect2d& box, const render::CameraModel& camera) {
-  return box.x <= 0 || box.y <= 0 || box.x + box.width >= camera.width() ||
-         box.y + box.height >= camera.height();
+  return box.x < 0.5 || box.y < 0.5 || box.br().x > camera.width() - 1.5 ||
+         box.br().y > camera.height() - 1.5;
 }
 
 Status Positive(const char* name, double v) {
@@ -101,7 +103,7 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
   }
 
   auto measure = [&](const Detection& d) -> std::optional<Measurement> {
-    const Vec2 uv(d.box.x + 0.5 * (d.box.width - 1.0), d.box.y + 0.5 * (d.box.height - 1.0));
+    const Vec2 uv(d.box.x + 0.5 * d.box.width, d.box.y + 0.5 * d.box.height);
     const Vec3 ray_cam = camera.Ray(uv);
     if (ray_cam.z() <= 0) return std::nullopt;
     const Vec3 ray_world = pose.R_world_cam * ray_cam;

@@ -12,10 +12,10 @@
 namespace uavtb::perception {
 
 struct Detection {
-  // Pixel-index bounds in the cv::Rect convention: the blob covers columns
-  // box.x .. box.x + box.width - 1. With CameraModel's pixel centres its edges
-  // lie at box.x - 0.5 and box.x + box.width - 0.5, its centre at
-  // box.x + (box.width - 1) / 2 (same for rows).
+  // Continuous pixel coordinates (CameraModel's: pixel (i, j) covers
+  // [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5]); edges may be fractional. A blob
+  // covering columns c0..c1 has box.x = c0 - 0.5 and box.width = c1 - c0 + 1;
+  // its centre is box.x + box.width / 2. (cv::Rect(box) for drawing rounds.)
   cv::Rect2d box;
   Vec2 centroid_px = Vec2::Zero();  // mean of the blob's pixel centres
   double area_px = 0;         // pixels in the blob

@@ -47,7 +47,10 @@ class CameraModel {
 };
 
 // Rotation from a mount's roll/pitch/yaw (see sim::CameraMount) to R_body_cam
-// in the OpenCV camera convention.
+// in the OpenCV camera convention: sim::CameraMountRotation(rpy_deg) times the
+// OpenCV camera axes in the mount frame. Zero rpy: optical axis body +x, image
+// right body -y, image down body -z. Equals the MJCF camera's orientation
+// sim::CameraQuatInBody(rpy_deg) * diag(1, -1, -1).
 Mat3 MountRotation(const Vec3& rpy_deg);
 
 }  // namespace uavtb::render

@@ -14,31 +14,31 @@
 namespace uavtb::render {
 
 struct Frame {
-  Tick stamp = 0;          // when the image was exposed
-  std::string camera;      // "<vehicle>/<camera>"
-  cv::Mat image;           // CV_8UC3, BGR (OpenCV order), row 0 at the top
+  Tick stamp = 0;      // when the image was exposed
+  std::string camera;  // "<vehicle>/<camera>"
+  cv::Mat image;       // CV_8UC3, BGR (OpenCV order), row 0 at the top
   CameraModel camera_model;
-  bool valid = true;       // false when the frame was dropped (injectors)
+  bool valid = true;  // false when the frame was dropped (injectors)
 };
 
 // Ground truth for one object (vehicle or actor) in one frame.
 struct ObjectLabel {
-  int label_id = 0;            // sim::ObjectInfo::label_id
+  int label_id = 0;  // sim::ObjectInfo::label_id
   std::string name;
-  bool in_view = false;        // at least one visible pixel
-  cv::Rect box;                // tight box over the visible pixels
-  int visible_px = 0;          // pixels of this object in the segmentation
+  bool in_view = false;  // at least one visible pixel
+  cv::Rect box;          // tight box over the visible pixels
+  int visible_px = 0;    // pixels of this object in the segmentation
   // Pixels it would cover with nothing in front (every other geom, ground
   // included, removed). Rendered only for objects with a visible pixel or
   // whose origin projects into the image, and only with
   // RenderRequest::visibility; 0 otherwise and for hidden objects.
   int unoccluded_px = 0;
-  double visible_fraction = 0; // visible_px / unoccluded_px (0 when unoccluded_px is 0)
-  double range_m = 0;          // camera centre to object origin
-  double azimuth_rad = 0;      // atan2(x_cam, z_cam): positive right
-  double elevation_rad = 0;    // atan2(-y_cam, hypot(x_cam, z_cam)): positive up
-  Vec3 p_cam_obj = Vec3::Zero();     // object origin in the camera frame
-  Quat q_cam_obj = Quat::Identity(); // object orientation in the camera frame
+  double visible_fraction = 0;        // visible_px / unoccluded_px (0 when unoccluded_px is 0)
+  double range_m = 0;                 // camera centre to object origin
+  double azimuth_rad = 0;             // atan2(x_cam, z_cam): positive right
+  double elevation_rad = 0;           // atan2(-y_cam, hypot(x_cam, z_cam)): positive up
+  Vec3 p_cam_obj = Vec3::Zero();      // object origin in the camera frame
+  Quat q_cam_obj = Quat::Identity();  // object orientation in the camera frame
 };
 
 struct GroundTruth {

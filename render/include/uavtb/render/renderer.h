@@ -25,17 +25,17 @@ struct RenderRequest {
                               // off: unoccluded_px and visible_fraction stay 0
 };
 
-struct RenderTimings {  // milliseconds of the last Render call
+struct RenderTimings {         // milliseconds of the last Render call
   double scene_ms = 0;         // mjv_updateScene and removing hidden objects
   double rgb_ms = 0;           // colour pass: draw, read-back (depth with it), flip + BGR
   double depth_ms = 0;         // depth linearisation + flip
   double segmentation_ms = 0;  // segmentation pass: draw, read-back, decode
   double labels_ms = 0;        // poses, boxes and the unoccluded passes
   // Totals over every pass above, to see where the time goes.
-  double gl_draw_ms = 0;       // mjr_render + glFinish (llvmpipe rasterises here)
-  double gl_read_ms = 0;       // mjr_readPixels (multisample resolve + copy to memory)
-  int unoccluded_passes = 0;   // extra segmentation renders for ObjectLabel::unoccluded_px
-  int drawn_geoms = 0;         // geoms in the scene after hiding and frustum culling
+  double gl_draw_ms = 0;      // mjr_render + glFinish (llvmpipe rasterises here)
+  double gl_read_ms = 0;      // mjr_readPixels (multisample resolve + copy to memory)
+  int unoccluded_passes = 0;  // extra segmentation renders for ObjectLabel::unoccluded_px
+  int drawn_geoms = 0;        // geoms in the scene after hiding and frustum culling
 };
 
 class Renderer {

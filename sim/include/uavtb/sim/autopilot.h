@@ -8,9 +8,11 @@
 //
 // Loops and units:
 //   position P:      v_sp = kp_pos (p_sp - p)                         [1/s]
-//   velocity PID:    a_sp = kp e_v + ki ∫e_v - kd dv/dt + a_drag(v_sp) [1/s, 1/s², -]
-//                    (a_drag: the nominal drag of QuadrotorParams at the setpoint
-//                    velocity, fed forward so the integrator only trims)
+//   velocity PID:    a_sp = kp e_v + ki ∫e_v - kd dv/dt + a_drag(v_sp) + a_ff
+//                    [1/s, 1/s², -]; a_drag: the nominal drag of QuadrotorParams
+//                    at the setpoint velocity, fed forward so the integrator
+//                    only trims; a_ff = d(v_sp)/dt of the autopilot's own
+//                    guidance (position law, path), none for external v_sp
 //   thrust vector:   F = m (a_sp + g z), tilt limited, yaw from the setpoint
 //   attitude P:      reduced attitude first (tilt error, kp_att_rp), then yaw
 //                    about the thrust axis (kp_att_yaw)                [1/s]
@@ -30,10 +32,10 @@ namespace uavtb::sim {
 
 struct AutopilotOptions {
   // Position loop (P) -> velocity setpoint.
-  double kp_pos = 1.0;
+  double kp_pos = 1.2;
   double max_speed_xy = 12.0, max_speed_z = 3.0;  // m/s
   // Velocity loop (PID) -> acceleration setpoint.
-  double kp_vel_xy = 3.0, ki_vel_xy = 1.0, kd_vel_xy = 0.0;
+  double kp_vel_xy = 3.0, ki_vel_xy = 0.6, kd_vel_xy = 0.0;
   double kp_vel_z = 5.0, ki_vel_z = 2.0, kd_vel_z = 0.0;
   double max_accel_xy = 6.0;       // m/s^2
   double max_accel_z = 4.0;        // m/s^2, up and down
@@ -51,6 +53,7 @@ struct AutopilotOptions {
   double acceptance_radius_m = 2.0;
   double lookahead_s = 1.0;            // carrot distance = cruise speed * lookahead_s
   double path_yaw_rate = 0.8;          // rad/s, heading change rate along the path
+  double path_decel = 2.0;             // m/s^2, braking for the last waypoint
 
   Status Validate() const;
 };
@@ -85,8 +88,10 @@ class Autopilot {
   // yaw_rate_ff_.
   Vec3 VelocitySetpoint(const VehicleState& ego, double dt);
   Vec3 PathVelocity(const VehicleState& ego, double dt);
+  // P law towards p_sp, saturated.
+  Vec3 PositionLaw(const Vec3& p_sp, const VehicleState& ego) const;
   // Velocity PID -> saturated acceleration setpoint (world).
-  Vec3 VelocityLoop(const Vec3& v_sp, const VehicleState& ego, double dt);
+  Vec3 VelocityLoop(const Vec3& v_sp, const Vec3& a_ff_world, const VehicleState& ego, double dt);
   // Attitude P -> body rate setpoint, from the desired thrust direction.
   Vec3 AttitudeLoop(const Vec3& z_world_sp, const VehicleState& ego) const;
   // Rate PID -> body torque.
@@ -103,6 +108,9 @@ class Autopilot {
   Vec3 v_sp_ = Vec3::Zero();
   double yaw_sp_ = 0.0;
   double yaw_rate_ff_ = 0.0;
+  bool have_prev_v_sp_ = false;
+  Vec3 prev_v_sp_ = Vec3::Zero();
+  Vec3 v_sp_dot_filtered_ = Vec3::Zero();
   bool hover_latched_ = false;
   bool have_prev_ = false;  // previous measurements valid for derivatives
   Vec3 vel_integral_ = Vec3::Zero();

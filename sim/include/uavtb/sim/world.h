@@ -5,8 +5,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "uavtb/core/tick.h"
 #include "uavtb/core/types.h"
 #include "uavtb/sim/quadrotor.h"
+#include "uavtb/sim/wind.h"
 
 struct mjModel_;
 struct mjData_;
@@ -78,6 +81,10 @@ struct WorldSpec {
   double timestep_s = 0.002;
   std::vector<VehicleSpec> vehicles;
   std::vector<ActorSpec> actors;
+  // Wind felt by every vehicle through its air-relative drag; none when empty.
+  // Gusts draw from Rng(seed, "sim.wind").
+  std::optional<WindOptions> wind;
+  std::uint64_t seed = 0;
 };
 
 // An object that ground-truth labels can refer to: a vehicle or an actor.
@@ -112,7 +119,8 @@ class World {
   // The composed MJCF text (for --dump-mjcf and debugging).
   const std::string& mjcf() const { return mjcf_; }
 
-  // Advances one physics step: applies per-vehicle drag through xfrc_applied,
+  // Advances one physics step: advances the wind, applies per-vehicle drag
+  // (on the air-relative velocity) through xfrc_applied,
   // then mj_step, then moves mocap actors to their positions at the new time
   // and recomputes kinematics, so that after Step every pose in data()
   // (bodies, geoms, cameras) refers to time().
@@ -123,6 +131,9 @@ class World {
   int num_vehicles() const { return static_cast<int>(spec_.vehicles.size()); }
   int VehicleIndex(const std::string& name) const;  // -1 if unknown
   const VehicleSpec& vehicle_spec(int v) const { return spec_.vehicles[v]; }
+
+  // Wind velocity (world frame) during the last step; zero without wind.
+  Vec3 wind_world() const { return wind_ ? wind_->current() : Vec3::Zero(); }
 
   // Ego state of vehicle v (its own IMU/GNSS reading: exact here).
   VehicleState EgoState(int v) const;
@@ -154,6 +165,7 @@ class World {
   std::unique_ptr<mjData_, MjDataDeleter> data_;
   std::vector<ObjectInfo> objects_;
   std::vector<bool> visible_;
+  std::optional<WindModel> wind_;
   Tick time_ = 0;
   Tick timestep_ = 2000;
   struct VehicleHandles {

@@ -25,18 +25,19 @@ struct ColorBlobOptions {
   // HSV bounds in OpenCV units (H 0..179, S and V 0..255). Defaults match the
   // testbed's orange leader livery.
   int h_min = 5, h_max = 22;
-  int s_min = 180, s_max = 255;  // 180: rejects browns (S <= ~0.7)
+  int s_min = 150, s_max = 255;  // worlds/ keep browns below S = 0.45 (115)
   int v_min = 90, v_max = 255;
   int min_area_px = 4;
   int morph_kernel_px = 3;  // closing kernel; 0 disables
   // Blobs within this many pixels of each other are merged (one vehicle's
   // rotors appear as separate blobs at long range).
   int merge_gap_px = 6;
-  // Sub-pixel-honest box: after thresholding, the box grows to the pixels
-  // that linear unmixing against the local background finds at least half
-  // covered (the threshold alone keeps edge pixels only above ~0.6-0.7
-  // coverage, which shortens a 6 px wide leader by ~10 %).
-  bool unmix_edges = true;
+  // Sub-pixel horizontal edges from the anti-aliased rim (linear unmixing
+  // against the local background, column profile cut at edge_level of its
+  // peak near each edge; see src/detect/subpixel_extent.h). Without it the box
+  // is the thresholded pixels' bounds, ~1 px short on a 12 px leader.
+  bool subpixel_edges = true;
+  double edge_level = 0.2;
   Status Validate() const;
 };
 std::unique_ptr<Detector> CreateColorBlobDetector(const ColorBlobOptions& options);
