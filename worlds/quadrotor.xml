@@ -20,6 +20,8 @@
   explicit <inertial> makes the compiled mass and inertia equal to the
   autopilot's nominal QuadrotorParams; the geoms are for looks and contact only.
   Only the body shell and the landing skids collide (contype/conaffinity 1).
+  sim::World binds by name to the body {{name}}/base, its free joint
+  {{name}}/root and the actuators {{name}}/motor0..3; keep those names.
 -->
 <mujoco>
   <asset>

@@ -62,6 +62,8 @@ VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
     st.lost_since = in.now;
     st.integral.setZero();  // the error it integrated no longer applies
     st.has_prev = false;
+    st.leader_heading_rate = 0;
+    st.prev_leader_stamp = -1;
     if (!st.has_last) st.last.yaw_rad = YawOf(in.ego.q_world_body);
   }
   VelocityCommand cmd;
@@ -71,6 +73,24 @@ VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
   cmd.v_world = hold ? st.last.v_world : Vec3::Zero();
   cmd.yaw_rad = st.last.yaw_rad;
   return cmd;
+}
+
+// Heading rate of the leader from successive estimates, low-passed with time
+// constant heading_rate_tau_s (the heading itself comes from the tracker's
+// filtered velocity, so its differences are already smooth).
+void UpdateHeadingRate(const FormationOptions& o, const perception::LeaderEstimate& leader,
+                       FormationState& st) {
+  if (leader.stamp == st.prev_leader_stamp) return;
+  const double dt_s = ToSeconds(leader.stamp - st.prev_leader_stamp);
+  if (st.prev_leader_stamp >= 0 && dt_s > 0 && dt_s <= o.max_extrapolation_s) {
+    const double raw = WrapAngle(leader.heading_rad - st.prev_leader_heading) / dt_s;
+    const double gain = 1.0 - std::exp(-dt_s / std::max(o.heading_rate_tau_s, 1e-6));
+    st.leader_heading_rate += gain * (raw - st.leader_heading_rate);
+  } else {
+    st.leader_heading_rate = 0;
+  }
+  st.prev_leader_stamp = leader.stamp;
+  st.prev_leader_heading = leader.heading_rad;
 }
 
 }  // namespace
@@ -99,16 +119,23 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   cmd.stamp = input.now;
   cmd.mode = leader.state == perception::TrackState::kTracked ? FormationMode::kFollowing
                                                                : FormationMode::kCoasting;
+  UpdateHeadingRate(options, leader, state);
   // The estimate describes the leader at its stamp; bring it to now.
   const double age_s =
       std::clamp(ToSeconds(input.now - leader.stamp), 0.0, options.max_extrapolation_s);
   const Vec3 p_leader = leader.p_world + leader.v_world * age_s;
-  const Vec3 p_des = p_leader + RotZ(leader.heading_rad) * options.offset_leader_frame;
+  const double heading = leader.heading_rad + state.leader_heading_rate * age_s;
+  const Vec3 offset_world = RotZ(heading) * options.offset_leader_frame;
+  const Vec3 p_des = p_leader + offset_world;
   const Vec3 e = p_des - input.ego.p_world;
-  const Vec3 e_dot = leader.v_world - input.ego.v_world;
+  // Velocity of the desired point: the leader's, plus the offset swinging
+  // with the heading rate (omega z x offset).
+  const Vec3 v_des = leader.v_world + options.heading_rate_ff * state.leader_heading_rate *
+                                          Vec3(-offset_world.y(), offset_world.x(), 0.0);
+  const Vec3 e_dot = v_des - input.ego.v_world;
 
   auto command = [&](const Vec3& integral) {
-    return Vec3(options.kff * leader.v_world + options.kp * e + options.ki * integral +
+    return Vec3(options.kff * v_des + options.kp * e + options.ki * integral +
                 options.kd * e_dot);
   };
   if (cmd.mode == FormationMode::kFollowing && dt > 0) {
@@ -149,7 +176,8 @@ Status FormationOptions::Validate() const {
   for (const auto& [name, value] :
        {std::pair{"kp", kp}, {"ki", ki}, {"kd", kd}, {"kff", kff},
         {"integrator_limit", integrator_limit}, {"lost_hold_s", lost_hold_s},
-        {"max_extrapolation_s", max_extrapolation_s}}) {
+        {"max_extrapolation_s", max_extrapolation_s}, {"heading_rate_ff", heading_rate_ff},
+        {"heading_rate_tau_s", heading_rate_tau_s}}) {
     if (Status s = NonNegative(name, value); !s.ok()) return s;
   }
   if (!(max_speed > 0)) {

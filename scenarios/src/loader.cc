@@ -71,6 +71,7 @@ constexpr Field<AutopilotOptions> kAutopilotFields[] = {
     {"acceptance_radius_m", &AutopilotOptions::acceptance_radius_m, kPositive},
     {"lookahead_s", &AutopilotOptions::lookahead_s, kPositive},
     {"path_yaw_rate", &AutopilotOptions::path_yaw_rate, kPositive},
+    {"path_decel", &AutopilotOptions::path_decel, kPositive},
 };
 
 using perception::ColorBlobOptions;
@@ -109,6 +110,8 @@ constexpr Field<FormationOptions> kGainFields[] = {
     {"ki", &FormationOptions::ki, kNonNegative},
     {"kd", &FormationOptions::kd, kNonNegative},
     {"kff", &FormationOptions::kff, kNonNegative},
+    {"heading_rate_ff", &FormationOptions::heading_rate_ff, kNonNegative},
+    {"heading_rate_tau_s", &FormationOptions::heading_rate_tau_s, kNonNegative},
 };
 constexpr Field<FormationOptions> kLimitFields[] = {
     {"integrator", &FormationOptions::integrator_limit, kNonNegative},
@@ -220,7 +223,7 @@ class Parser {
     }
   }
 
-  std::vector<sim::Waypoint> ParsePath(const Value& list) {
+  static std::vector<sim::Waypoint> ParsePath(const Value& list) {
     std::vector<sim::Waypoint> path;
     for (const Value& item : list.AsList().value_or(std::vector<Value>{})) {
       const std::optional<Map> m = Map::Open(item, {"position", "speed"}, {"position"});
@@ -510,7 +513,7 @@ class Parser {
   }
 
   std::string ReadVehicleRef(const Value& v) {
-    const std::string name = v.AsString().value_or("");
+    std::string name = v.AsString().value_or("");
     if (!doc_.failed() && !FindVehicle(name)) {
       std::vector<std::string> names;
       for (const VehicleConfig& x : s_.vehicles) names.push_back(x.name);
@@ -521,7 +524,7 @@ class Parser {
 
   // "<vehicle>/<camera>".
   std::string ReadCameraRef(const Value& v) {
-    const std::string ref = v.AsString().value_or("");
+    std::string ref = v.AsString().value_or("");
     if (doc_.failed()) return ref;
     const std::size_t slash = ref.find('/');
     if (slash != std::string::npos &&

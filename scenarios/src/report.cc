@@ -14,7 +14,9 @@ Json Bound(const std::optional<double>& b) { return b ? Json(*b) : Json(nullptr)
 std::string ReportJson(const Scenario& s, const RunState& run, const RunResult& r) {
   Json j;
   j["scenario"] = s.name;
-  j["source"] = s.source.filename().string();
+  // The file name only, so the report does not depend on where the repo lives.
+  const std::string source = s.source.string();
+  j["source"] = source.starts_with("<") ? source : s.source.filename().string();
   j["seed"] = r.seed;
   j["duration_s"] = s.duration_s;
   j["physics_dt_s"] = s.physics_dt_s;

@@ -15,7 +15,8 @@ std::string Join(const std::string& path, std::string_view key) {
 // Optimal string alignment distance: Levenshtein plus adjacent transpositions,
 // so "vehicels" is one edit from "vehicles".
 std::size_t EditDistance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
   std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
   for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
   for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
@@ -83,6 +84,7 @@ std::optional<std::string> Suggest(std::string_view word, const Keys& candidates
 }
 
 std::string SuggestionSuffix(std::string_view word, const Keys& candidates) {
+  if (candidates.empty()) return " (none are defined)";
   if (auto s = Suggest(word, candidates)) return " (did you mean '" + *s + "'?)";
   std::string known;
   for (std::string_view c : candidates) known += (known.empty() ? "" : ", ") + std::string(c);
@@ -108,7 +110,7 @@ std::string Value::Describe() const {
   return "an empty value";
 }
 
-std::optional<double> Value::AsNumber(Range range) const {
+std::optional<double> Value::AsNumber(const Range& range) const {
   if (failed()) return std::nullopt;
   if (!node_.IsScalar()) {
     Fail("expected a number, got " + Describe());
@@ -127,7 +129,7 @@ std::optional<double> Value::AsNumber(Range range) const {
   return v;
 }
 
-std::optional<int> Value::AsInt(Range range) const {
+std::optional<int> Value::AsInt(const Range& range) const {
   if (failed()) return std::nullopt;
   const std::optional<int> v =
       node_.IsScalar() && !IsQuoted(node_) ? ParseWhole<int>(node_.Scalar()) : std::nullopt;
@@ -171,7 +173,7 @@ std::optional<std::string> Value::AsString() const {
   return node_.Scalar();
 }
 
-std::optional<Vec3> Value::AsVec3(Range each) const {
+std::optional<Vec3> Value::AsVec3(const Range& each) const {
   if (failed()) return std::nullopt;
   if (!node_.IsSequence() || node_.size() != 3) {
     Fail("expected a list of 3 numbers, got " +
@@ -254,17 +256,17 @@ std::optional<Value> Map::Get(std::string_view key) const {
   return std::nullopt;
 }
 
-void Map::Read(std::string_view key, double& out, Range range) const {
+void Map::Read(std::string_view key, double& out, const Range& range) const {
   if (auto v = Get(key)) out = v->AsNumber(range).value_or(out);
 }
 
-void Map::Read(std::string_view key, std::optional<double>& out, Range range) const {
+void Map::Read(std::string_view key, std::optional<double>& out, const Range& range) const {
   if (auto v = Get(key)) {
     if (auto x = v->AsNumber(range)) out = x;
   }
 }
 
-void Map::Read(std::string_view key, int& out, Range range) const {
+void Map::Read(std::string_view key, int& out, const Range& range) const {
   if (auto v = Get(key)) out = v->AsInt(range).value_or(out);
 }
 
@@ -280,7 +282,7 @@ void Map::Read(std::string_view key, std::string& out) const {
   if (auto v = Get(key)) out = v->AsString().value_or(out);
 }
 
-void Map::Read(std::string_view key, Vec3& out, Range each) const {
+void Map::Read(std::string_view key, Vec3& out, const Range& each) const {
   if (auto v = Get(key)) out = v->AsVec3(each).value_or(out);
 }
 

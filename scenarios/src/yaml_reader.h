@@ -68,7 +68,8 @@ std::string FormatNumber(double v);
 // The closest candidate by edit distance (transpositions count one), if it is
 // close enough to be what was meant.
 std::optional<std::string> Suggest(std::string_view word, const Keys& candidates);
-// " (did you mean 'x'?)" or " (known: a, b, c)": ends a message about `word`.
+// " (did you mean 'x'?)", " (known: a, b, c)" or " (none are defined)": ends
+// a message about `word`.
 std::string SuggestionSuffix(std::string_view word, const Keys& candidates);
 
 // [A-Za-z0-9_]+, and '-' too when allow_dash.
@@ -93,12 +94,12 @@ class Value {
   bool failed() const { return doc_->failed(); }
 
   // Typed reads: nullopt after reporting why (or when the document has failed).
-  std::optional<double> AsNumber(Range range = kAnyNumber) const;
-  std::optional<int> AsInt(Range range = kAnyNumber) const;
+  std::optional<double> AsNumber(const Range& range = kAnyNumber) const;
+  std::optional<int> AsInt(const Range& range = kAnyNumber) const;
   std::optional<std::uint64_t> AsUint64() const;
   std::optional<bool> AsBool() const;
   std::optional<std::string> AsString() const;
-  std::optional<Vec3> AsVec3(Range each = kAnyNumber) const;
+  std::optional<Vec3> AsVec3(const Range& each = kAnyNumber) const;
   // Items carry paths "<path>[i]" and their own lines.
   std::optional<std::vector<Value>> AsList() const;
   // A child of a mapping without opening it (to dispatch on `type` first).
@@ -123,13 +124,14 @@ class Map {
   std::optional<Value> Get(std::string_view key) const;
 
   // Optional keys: `out` keeps its default when the key is absent or bad.
-  void Read(std::string_view key, double& out, Range range = kAnyNumber) const;
-  void Read(std::string_view key, std::optional<double>& out, Range range = kAnyNumber) const;
-  void Read(std::string_view key, int& out, Range range = kAnyNumber) const;
+  void Read(std::string_view key, double& out, const Range& range = kAnyNumber) const;
+  void Read(std::string_view key, std::optional<double>& out,
+            const Range& range = kAnyNumber) const;
+  void Read(std::string_view key, int& out, const Range& range = kAnyNumber) const;
   void Read(std::string_view key, std::uint64_t& out) const;
   void Read(std::string_view key, bool& out) const;
   void Read(std::string_view key, std::string& out) const;
-  void Read(std::string_view key, Vec3& out, Range each = kAnyNumber) const;
+  void Read(std::string_view key, Vec3& out, const Range& each = kAnyNumber) const;
   // A name matching IsIdentifier.
   void ReadName(std::string_view key, std::string& out, bool allow_dash = false) const;
   // One of `choices`; `what` names the kind in the message ("vehicle type").

@@ -51,33 +51,36 @@ Status NonNegative(double value, const char* name) {
 }  // namespace
 
 Status AutopilotOptions::Validate() const {
-  const std::pair<double, const char*> positive[] = {
-      {kp_pos, "kp_pos"},
-      {max_speed_xy, "max_speed_xy"},
-      {max_speed_z, "max_speed_z"},
-      {kp_vel_xy, "kp_vel_xy"},
-      {kp_vel_z, "kp_vel_z"},
-      {max_accel_xy, "max_accel_xy"},
-      {max_accel_z, "max_accel_z"},
-      {max_tilt_deg, "max_tilt_deg"},
-      {kp_att_rp, "kp_att_rp"},
-      {kp_att_yaw, "kp_att_yaw"},
-      {max_rate_rp, "max_rate_rp"},
-      {max_rate_yaw, "max_rate_yaw"},
-      {kp_rate_rp, "kp_rate_rp"},
-      {kp_rate_yaw, "kp_rate_yaw"},
-      {acceptance_radius_m, "acceptance_radius_m"},
-      {lookahead_s, "lookahead_s"},
-      {path_yaw_rate, "path_yaw_rate"},
-      {path_decel, "path_decel"}};
+  const std::pair<double, const char*> positive[] = {{kp_pos, "kp_pos"},
+                                                     {max_speed_xy, "max_speed_xy"},
+                                                     {max_speed_z, "max_speed_z"},
+                                                     {kp_vel_xy, "kp_vel_xy"},
+                                                     {kp_vel_z, "kp_vel_z"},
+                                                     {max_accel_xy, "max_accel_xy"},
+                                                     {max_accel_z, "max_accel_z"},
+                                                     {max_tilt_deg, "max_tilt_deg"},
+                                                     {kp_att_rp, "kp_att_rp"},
+                                                     {kp_att_yaw, "kp_att_yaw"},
+                                                     {max_rate_rp, "max_rate_rp"},
+                                                     {max_rate_yaw, "max_rate_yaw"},
+                                                     {kp_rate_rp, "kp_rate_rp"},
+                                                     {kp_rate_yaw, "kp_rate_yaw"},
+                                                     {acceptance_radius_m, "acceptance_radius_m"},
+                                                     {lookahead_s, "lookahead_s"},
+                                                     {path_yaw_rate, "path_yaw_rate"},
+                                                     {path_decel, "path_decel"}};
   for (const auto& [value, name] : positive) {
     if (Status s = Positive(value, name); !s.ok()) return s;
   }
   const std::pair<double, const char*> non_negative[] = {
-      {ki_vel_xy, "ki_vel_xy"},         {kd_vel_xy, "kd_vel_xy"},
-      {ki_vel_z, "ki_vel_z"},           {kd_vel_z, "kd_vel_z"},
-      {integrator_limit, "integrator_limit"}, {ki_rate_rp, "ki_rate_rp"},
-      {kd_rate_rp, "kd_rate_rp"},       {ki_rate_yaw, "ki_rate_yaw"},
+      {ki_vel_xy, "ki_vel_xy"},
+      {kd_vel_xy, "kd_vel_xy"},
+      {ki_vel_z, "ki_vel_z"},
+      {kd_vel_z, "kd_vel_z"},
+      {integrator_limit, "integrator_limit"},
+      {ki_rate_rp, "ki_rate_rp"},
+      {kd_rate_rp, "kd_rate_rp"},
+      {ki_rate_yaw, "ki_rate_yaw"},
       {rate_integrator_limit, "rate_integrator_limit"}};
   for (const auto& [value, name] : non_negative) {
     if (Status s = NonNegative(value, name); !s.ok()) return s;
@@ -226,8 +229,8 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
   const Vec3 dir = to_carrot.norm() > 1e-6 ? Vec3(to_carrot.normalized()) : Vec3::Zero();
   // Cruise at the leg's speed; brake for the last waypoint at a constant
   // deceleration (v = sqrt(2 a d)), then let the position law finish.
-  const double speed_cmd = std::min(
-      {speed, std::sqrt(2.0 * opt_.path_decel * left_m), opt_.kp_pos * left_m});
+  const double speed_cmd =
+      std::min({speed, std::sqrt(2.0 * opt_.path_decel * left_m), opt_.kp_pos * left_m});
   const Vec3 v_sp = SaturateXyZ(speed_cmd * dir, opt_.max_speed_xy, opt_.max_speed_z);
 
   // Heading follows the direction of travel, rate limited and fed forward.
@@ -262,8 +265,8 @@ Vec3 Autopilot::VelocityLoop(const Vec3& v_sp, const Vec3& a_ff_world, const Veh
   Vec3 a_sat = a;
   const double max_down = std::min(opt_.max_accel_z, (1.0 - kMinLiftFraction) * kGravity);
   a_sat.z() = std::clamp(a.z(), -max_down, opt_.max_accel_z);
-  const double max_xy = std::min(opt_.max_accel_xy,
-                                 (kGravity + a_sat.z()) * std::tan(DegToRad(opt_.max_tilt_deg)));
+  const double max_xy =
+      std::min(opt_.max_accel_xy, (kGravity + a_sat.z()) * std::tan(DegToRad(opt_.max_tilt_deg)));
   const double a_xy = a.head<2>().norm();
   if (a_xy > max_xy) a_sat.head<2>() *= max_xy / a_xy;
 
@@ -347,15 +350,16 @@ std::array<double, 4> MixQuadX(const QuadrotorParams& params, double collective_
     rp[i] = (r.y() * torque_body.x() - r.x() * torque_body.y()) / (4.0 * d2);
     yaw[i] = kRotorYawSign[i] * torque_body.z() / (4.0 * params.yaw_moment_coeff_m);
   }
-  // 1. Roll/pitch alone must fit in [0, t_max].
-  const auto [rp_min, rp_max] = std::minmax_element(rp.begin(), rp.end());
-  const double lo = *rp_min, hi = *rp_max;
-  if (hi - lo > t_max) {
-    const double scale = t_max / (hi - lo);
+  // 1. Roll/pitch alone must fit in [0, t_max]; scaling keeps the torque
+  // direction (no roll demand leaks into pitch).
+  double rp_lo = *std::min_element(rp.begin(), rp.end());
+  double rp_hi = *std::max_element(rp.begin(), rp.end());
+  if (rp_hi - rp_lo > t_max) {
+    const double scale = t_max / (rp_hi - rp_lo);
     for (double& x : rp) x *= scale;
+    rp_lo *= scale;
+    rp_hi *= scale;
   }
-  const double rp_lo = *std::min_element(rp.begin(), rp.end());
-  const double rp_hi = *std::max_element(rp.begin(), rp.end());
   // 2. Shift the collective so the roll/pitch differential stays intact.
   const double per_rotor = std::clamp(collective_n / 4.0, -rp_lo, t_max - rp_hi);
   // 3. Yaw gets whatever room is left.

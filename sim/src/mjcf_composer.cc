@@ -43,8 +43,8 @@ std::string CommentSafe(std::string text) {
 bool IsValidName(const std::string& name) {
   if (name.empty()) return false;
   return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
   });
 }
 
@@ -95,7 +95,8 @@ Status ValidateVehicle(const VehicleSpec& v) {
 }
 
 // Replaces every "{{key}}" of `text` by its value.
-std::string Substitute(std::string text, const std::vector<std::pair<std::string, std::string>>& kv) {
+std::string Substitute(std::string text,
+                       const std::vector<std::pair<std::string, std::string>>& kv) {
   for (const auto& [key, value] : kv) {
     const std::string token = "{{" + key + "}}";
     for (size_t at = text.find(token); at != std::string::npos;
@@ -115,14 +116,16 @@ Status ValidateWorldSpec(const WorldSpec& spec) {
     if (!IsValidName(v.name)) {
       return Status::Error("vehicle name '" + v.name + "' must be [A-Za-z0-9_.-]+");
     }
-    if (!names.insert(v.name).second) return Status::Error("duplicate object name '" + v.name + "'");
+    if (!names.insert(v.name).second)
+      return Status::Error("duplicate object name '" + v.name + "'");
     if (Status s = ValidateVehicle(v); !s.ok()) return s;
   }
   for (const ActorSpec& a : spec.actors) {
     if (!IsValidName(a.name)) {
       return Status::Error("actor name '" + a.name + "' must be [A-Za-z0-9_.-]+");
     }
-    if (!names.insert(a.name).second) return Status::Error("duplicate object name '" + a.name + "'");
+    if (!names.insert(a.name).second)
+      return Status::Error("duplicate object name '" + a.name + "'");
     if (Status s = ValidateActor(a); !s.ok()) return s;
   }
   return Status::Ok();
@@ -158,8 +161,8 @@ StatusOr<std::string> MujocoInnerContent(const std::string& xml, const std::stri
     if (at == std::string::npos) break;
   }
   const bool root_follows = at != std::string::npos && xml.compare(at, 7, "<mujoco") == 0 &&
-                            at + 7 < xml.size() && std::string(" \t\r\n>/").find(xml[at + 7]) !=
-                                                       std::string::npos;
+                            at + 7 < xml.size() &&
+                            std::string(" \t\r\n>/").find(xml[at + 7]) != std::string::npos;
   if (!root_follows) return Status::Error(file + ": the root element must be <mujoco>");
   const size_t tag_end = xml.find('>', at);
   if (tag_end == std::string::npos) return Status::Error(file + ": unterminated <mujoco> tag");
@@ -245,7 +248,8 @@ StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& 
 
   // MuJoCo accepts repeated top-level sections; later attributes win, so the
   // scenario's timestep and buffer size override whatever the world says.
-  std::string xml = "<mujoco model=\"scenario\">\n<!-- base world: " + CommentSafe(world_file) + " -->\n";
+  std::string xml =
+      "<mujoco model=\"scenario\">\n<!-- base world: " + CommentSafe(world_file) + " -->\n";
   xml += world_inner.value();
   xml += "\n<!-- composed by uavtb::sim -->\n";
   xml += "<option timestep=\"" + Num(spec.timestep_s) + "\"/>\n";
@@ -254,7 +258,8 @@ StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& 
   for (const VehicleSpec& v : spec.vehicles) {
     StatusOr<std::string> stamped = StampVehicle(template_inner.value(), v, template_file);
     if (!stamped.ok()) return stamped.status();
-    xml += "<!-- vehicle " + v.name + " from " + CommentSafe(template_file) + " -->\n" + stamped.value() + "\n";
+    xml += "<!-- vehicle " + v.name + " from " + CommentSafe(template_file) + " -->\n" +
+           stamped.value() + "\n";
   }
   if (!spec.actors.empty()) {
     xml += "<worldbody>\n";

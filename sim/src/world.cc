@@ -160,8 +160,8 @@ StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
     if (std::regex_search(message, line, std::regex(R"(^scenario\.xml:(\d+):)"))) {
       quote = " [composed line: " + LineOf(mjcf.value(), std::stoi(line[1].str())) + "]";
     }
-    return Status::Error("vehicle template " + spec.vehicle_template.string() +
-                         " composed with " + spec.world_file.string() + ": " + message + quote);
+    return Status::Error("vehicle template " + spec.vehicle_template.string() + " composed with " +
+                         spec.world_file.string() + ": " + message + quote);
   }
   std::unique_ptr<World> world(new World());
   world->spec_ = spec;
@@ -304,7 +304,8 @@ void World::SetMotorCommands(int v, const std::array<double, 4>& thrust_n) {
   for (int i = 0; i < 4; ++i) {
     const int id = handles_[v].actuator_ids[i];
     const double t = std::isfinite(thrust_n[i]) ? thrust_n[i] : 0.0;
-    data_->ctrl[id] = std::clamp(t, m->actuator_ctrlrange[2 * id], m->actuator_ctrlrange[2 * id + 1]);
+    data_->ctrl[id] =
+        std::clamp(t, m->actuator_ctrlrange[2 * id], m->actuator_ctrlrange[2 * id + 1]);
   }
 }
 

@@ -70,6 +70,42 @@ TEST(FormationControllerTest, EstimateIsExtrapolatedToNow) {
   EXPECT_NEAR(ComputeFormation(opt, in, state, kDt).error_world.norm(), 0.0, 1e-9);
 }
 
+TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
+  FormationOptions opt;
+  FormationState state;
+  const double omega = 0.2;  // rad/s, leader heading rate
+  VelocityCommand cmd;
+  Vec3 offset_world = Vec3::Zero();
+  for (int k = 0; k <= 30; ++k) {  // 2 s of estimates at 15 Hz, controller at the same rate
+    FormationInput in = InFormation(FromSeconds(1.0) + k * 66'000);
+    in.leader.heading_rad = kPi / 2 + omega * ToSeconds(k * 66'000);
+    in.leader.v_world = 6.0 * Vec3(std::cos(in.leader.heading_rad), std::sin(in.leader.heading_rad), 0);
+    offset_world = RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
+    in.ego.p_world = in.leader.p_world + offset_world;  // on the desired point
+    in.ego.v_world = in.leader.v_world;
+    cmd = ComputeFormation(opt, in, state, 0.066);
+  }
+  EXPECT_NEAR(state.leader_heading_rate, omega, 1e-3);
+  // omega z x offset, weighted by kff and by kd (it is also the error rate).
+  const Vec3 swing = omega * Vec3(-offset_world.y(), offset_world.x(), 0);
+  const Vec3 extra = cmd.v_world - 6.0 * Vec3(std::cos(kPi / 2 + omega * 1.98),
+                                              std::sin(kPi / 2 + omega * 1.98), 0);
+  EXPECT_NEAR((extra - (opt.kff + opt.kd) * swing).norm(), 0.0, 0.05);
+
+  FormationOptions no_ff = opt;
+  no_ff.heading_rate_ff = 0;
+  FormationState state2;
+  FormationInput in = InFormation();
+  for (int k = 0; k < 3; ++k) {
+    in.leader.stamp = in.now = FromSeconds(1.0) + k * 66'000;
+    in.leader.heading_rad = kPi / 2 + 0.2 * k;
+    ComputeFormation(no_ff, in, state2, 0.066);
+  }
+  in.ego.p_world = in.leader.p_world + RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
+  EXPECT_NEAR((ComputeFormation(no_ff, in, state2, 0.066).v_world - in.leader.v_world).norm(), 0.0,
+              1e-9);
+}
+
 TEST(FormationControllerTest, SaturatesHorizontalSpeedAndClimb) {
   FormationOptions opt;
   FormationState state;

@@ -46,7 +46,8 @@ TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
   LeaderTracker tracker({});
   Rng rng(7, "test.tracker", "flight");
   ErrorStats straight, all;
-  double max_heading_err_deg = 0, max_speed_err = 0;
+  double max_heading_err_deg = 0, max_speed_err = 0, sum_sq_speed_err = 0;
+  int n_after_turn = 0;
   for (Tick t = 0; t <= FromSeconds(20.0); t += kFramePeriod) {
     const double t_s = ToSeconds(t);
     const testing::LeaderTruth truth = flight.Leader(t_s);
@@ -63,7 +64,10 @@ TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
     if (t_s > flight.turn_end_s() + 3.0) {
       max_heading_err_deg = std::max(
           max_heading_err_deg, std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
-      max_speed_err = std::max(max_speed_err, (est.v_world - truth.v_world).norm());
+      const double speed_err = (est.v_world - truth.v_world).norm();
+      max_speed_err = std::max(max_speed_err, speed_err);
+      sum_sq_speed_err += speed_err * speed_err;
+      ++n_after_turn;
     }
   }
   std::printf("straight: lateral rms %.3f max %.3f m, range rms %.3f max %.3f m\n",
@@ -71,14 +75,16 @@ TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
               straight.max_range_m);
   std::printf("whole run: lateral rms %.3f max %.3f m, range rms %.3f max %.3f m\n",
               all.rms_lateral(), all.max_lateral_m, all.rms_range(), all.max_range_m);
-  std::printf("after the turn: heading max %.2f deg, velocity max %.3f m/s\n", max_heading_err_deg,
-              max_speed_err);
+  const double rms_speed_err = std::sqrt(sum_sq_speed_err / n_after_turn);
+  std::printf("after the turn: heading max %.2f deg, velocity rms %.3f max %.3f m/s\n",
+              max_heading_err_deg, rms_speed_err, max_speed_err);
   EXPECT_LT(straight.max_lateral_m, 0.5);
   EXPECT_LT(straight.max_range_m, 1.5);
   EXPECT_LT(all.max_lateral_m, 0.5);
   EXPECT_LT(all.max_range_m, 1.5);
   EXPECT_LT(max_heading_err_deg, 3.0);
-  EXPECT_LT(max_speed_err, 0.5);
+  EXPECT_LT(rms_speed_err, 0.35);
+  EXPECT_LT(max_speed_err, 1.0);
 }
 
 // A hovering follower looking at a hovering leader 20 m ahead.

@@ -259,6 +259,21 @@ TEST(KnownMetricsTest, ListsTheDocumentedMetricsOnce) {
   }
 }
 
+// Every options field can be overridden from a scenario (the tables in
+// scenarios/src/loader.cc, documented in docs/scenarios.md). A struct's size
+// changes when a field is added to it: add the field there, then update the
+// count here.
+TEST(OptionTablesTest, CoverEveryOptionsField) {
+  constexpr const char* kHint = ": add the new field to loader.cc's table and docs/scenarios.md";
+  EXPECT_EQ(sizeof(sim::AutopilotOptions), 28 * sizeof(double)) << "AutopilotOptions" << kHint;
+  EXPECT_EQ(sizeof(perception::ColorBlobOptions), 9 * sizeof(int) + 4 + sizeof(double))
+      << "ColorBlobOptions" << kHint;
+  EXPECT_EQ(sizeof(perception::LeaderTrackerOptions), 11 * sizeof(double))
+      << "LeaderTrackerOptions" << kHint;
+  EXPECT_EQ(sizeof(control::FormationOptions), sizeof(Vec3) + 11 * sizeof(double))
+      << "FormationOptions" << kHint;
+}
+
 TEST_F(LoaderTest, ValidScenarioGetsItsValuesAndTheDefaults) {
   const StatusOr<Scenario> r = Load(kValid);
   ASSERT_TRUE(r.ok()) << r.status().message();
@@ -313,14 +328,16 @@ TEST_F(LoaderTest, ValidScenarioGetsItsValuesAndTheDefaults) {
 
 TEST_F(LoaderTest, OverridesReachTheOptionsStructs) {
   std::string text = kValid;
-  Replace(text, "    path:\n", "    autopilot: {kp_pos: 2.5, kd_vel_z: 0}\n    path:\n");
+  Replace(text, "    path:\n",
+          "    autopilot: {kp_pos: 2.5, kd_vel_z: 0, drag_feedforward: false}\n    path:\n");
   Replace(text, "      target: leader\n",
           "      target: leader\n      latency_ms: 45\n"
           "      detector: {h_min: 0, merge_gap_px: 9}\n"
           "      tracker: {coast_s: 2, quad_x_aspect: false}\n");
   Replace(text, "    camera: nose\n",
           "    camera: nose\n    rate_hz: 25\n    offset: [-10, 5, 2]\n"
-          "    gains: {kp: 0.8}\n    limits: {max_speed: 9, max_extrapolation_s: 0.2}\n"
+          "    gains: {kp: 0.8, heading_rate_ff: 0.5}\n    limits: {max_speed: 9, "
+          "max_extrapolation_s: 0.2}\n"
           "    lost: {hold_s: 3}\n");
   text += "seeds: [4, 5, 6]\nseed: 7\noutput: {video: false, record_rate_hz: 25}\n";
   const StatusOr<Scenario> r = Load(text);
@@ -328,6 +345,7 @@ TEST_F(LoaderTest, OverridesReachTheOptionsStructs) {
   const Scenario& s = r.value();
   EXPECT_EQ(s.vehicles[0].autopilot.kp_pos, 2.5);
   EXPECT_EQ(s.vehicles[0].autopilot.kd_vel_z, 0.0);
+  EXPECT_FALSE(s.vehicles[0].autopilot.drag_feedforward);
   const PerceptionConfig& p = *s.cameras[0].perception;
   EXPECT_DOUBLE_EQ(p.latency_ms, 45);
   EXPECT_EQ(p.color_blob.detector.h_min, 0);
@@ -339,6 +357,7 @@ TEST_F(LoaderTest, OverridesReachTheOptionsStructs) {
   EXPECT_DOUBLE_EQ(c.rate_hz, 25);
   EXPECT_EQ(c.formation.offset_leader_frame, Vec3(-10, 5, 2));
   EXPECT_DOUBLE_EQ(c.formation.kp, 0.8);
+  EXPECT_DOUBLE_EQ(c.formation.heading_rate_ff, 0.5);
   EXPECT_DOUBLE_EQ(c.formation.ki, control::FormationOptions().ki);
   EXPECT_DOUBLE_EQ(c.formation.max_speed, 9);
   EXPECT_DOUBLE_EQ(c.formation.max_extrapolation_s, 0.2);
@@ -562,6 +581,17 @@ TEST_F(LoaderTest, UndefinedCameraInEvent) {
   EXPECT_EQ(Error(Valid("camera: follower/nose", "camera: follower/nsoe")),
             "s.yaml:26: key 'events[0].camera': camera 'follower/nsoe' is not defined (cameras "
             "are named '<vehicle>/<camera>') (did you mean 'follower/nose'?)");
+}
+
+TEST_F(LoaderTest, CameraReferenceWithNoCamerasDefined) {
+  std::string text = Valid(
+      "cameras:\n  - name: nose\n    vehicle: follower\n    fovy_deg: 60\n"
+      "    rate_hz: 15\n    perception:\n      target: leader\n",
+      "");
+  Replace(text, "controllers:\n  - type: formation\n    vehicle: follower\n    camera: nose\n", "");
+  EXPECT_EQ(Error(text),
+            "s.yaml:15: key 'events[0].camera': camera 'follower/nose' is not defined (cameras "
+            "are named '<vehicle>/<camera>') (none are defined)");
 }
 
 TEST_F(LoaderTest, UndefinedVehicleAndCameraInController) {

@@ -137,7 +137,7 @@ TEST_F(ComposerTest, CompiledCamerasLookWhereTheMountsSay) {
 TEST(CameraMountTest, RotationConventions) {
   auto optical_axis = [](const Vec3& rpy) -> Vec3 { return CameraMountRotation(rpy).col(0); };
   EXPECT_NEAR((optical_axis(Vec3(0, 0, 90)) - Vec3::UnitY()).norm(), 0.0, 1e-12);  // yaw left
-  EXPECT_GT(optical_axis(Vec3(0, 20, 0)).z(), 0.3);                              // pitch up
+  EXPECT_GT(optical_axis(Vec3(0, 20, 0)).z(), 0.3);                                // pitch up
   EXPECT_NEAR((optical_axis(Vec3(0, -90, 0)) + Vec3::UnitZ()).norm(), 0.0, 1e-12);
   // Roll keeps the optical axis and banks the image up vector to the right.
   const Mat3 R = CameraMountRotation(Vec3(30, 0, 0));

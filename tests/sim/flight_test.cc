@@ -117,7 +117,8 @@ TEST_F(FlightTest, YawStep) {
   Autopilot ap = MakeAutopilot();
   ap.SetPositionSetpoint(Vec3(0, 0, 30), DegToRad(90));
   const FlightLog log = Fly(*world_, ap, 6.0);
-  const auto yaw = Series(log, [](const VehicleState& s) { return RadToDeg(YawOf(s.q_world_body)); });
+  const auto yaw =
+      Series(log, [](const VehicleState& s) { return RadToDeg(YawOf(s.q_world_body)); });
   const double overshoot = *std::max_element(yaw.begin(), yaw.end()) - 90.0;
   const double settle = SettlingTime(log.t_s, yaw, 90.0, 0.05 * 90.0);
   RecordProperty("overshoot_deg", std::to_string(overshoot));

@@ -168,8 +168,10 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
       if (m && !m->bearing_only) used = m;
     }
     if (used) {
+      // Velocity prior: the follower's own velocity (zero relative velocity),
+      // right for a follower in formation and zero for one that hovers.
       x_.head<3>() = used->p_world;
-      x_.tail<3>().setZero();
+      x_.tail<3>() = ego.v_world;
       P_.setZero();
       P_.block<3, 3>(0, 0) = used->cov_world;
       P_.block<3, 3>(3, 3) = opt_.init_speed_sigma * opt_.init_speed_sigma * Mat3::Identity();

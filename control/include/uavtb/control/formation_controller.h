@@ -34,6 +34,11 @@ struct FormationOptions {
   // The estimate is at most this far extrapolated to `now` (it is held
   // between frames and arrives after the pipeline's latency).
   double max_extrapolation_s = 0.5;
+  // Weight of the heading-rate term of the desired point's velocity
+  // (omega x offset: 7 m/s for a 20 m offset at 20 deg/s), and the time
+  // constant of the heading-rate filter.
+  double heading_rate_ff = 1.0;
+  double heading_rate_tau_s = 0.3;
   Status Validate() const;
 };
 
@@ -62,6 +67,9 @@ struct FormationState {
   Tick lost_since = -1;            // first tick the track was seen lost; -1 when not lost
   VelocityCommand last;            // last following/coasting command (held when lost)
   bool has_last = false;
+  double leader_heading_rate = 0;  // filtered, rad/s
+  double prev_leader_heading = 0;
+  Tick prev_leader_stamp = -1;     // stamp of the last estimate seen; -1 none
 };
 
 VelocityCommand ComputeFormation(const FormationOptions& options, const FormationInput& input,

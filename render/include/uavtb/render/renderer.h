@@ -2,10 +2,14 @@
 // per process, an off-screen buffer sized to the largest camera (the MJCF's
 // <visual><global offwidth offheight>).
 //
-// Per frame: one scene update, one colour pass (depth read back with it), one
+// Per frame: one scene update (hidden objects and geoms outside the view
+// frustum removed), one colour pass (depth read back with it), one
 // segmentation pass when segmentation or labels are asked for, and one more
 // segmentation pass per object that may be in view when visibility is asked
-// for. RenderTimings says where the time went.
+// for (drawing that object alone, reading back only its image rectangle).
+// RenderTimings says where the time went. Quality and cost are the world
+// MJCF's: <quality offsamples> (MSAA), the ground plane's grid spacing
+// (size[2]: MuJoCo draws up to 200 x 200 lit quads), shadows, reflections.
 #pragma once
 
 #include <memory>
@@ -26,7 +30,7 @@ struct RenderRequest {
 };
 
 struct RenderTimings {         // milliseconds of the last Render call
-  double scene_ms = 0;         // mjv_updateScene and removing hidden objects
+  double scene_ms = 0;         // mjv_updateScene, removing hidden and culled geoms
   double rgb_ms = 0;           // colour pass: draw, read-back (depth with it), flip + BGR
   double depth_ms = 0;         // depth linearisation + flip
   double segmentation_ms = 0;  // segmentation pass: draw, read-back, decode

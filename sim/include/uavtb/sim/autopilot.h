@@ -37,11 +37,11 @@ struct AutopilotOptions {
   // Velocity loop (PID) -> acceleration setpoint.
   double kp_vel_xy = 3.0, ki_vel_xy = 0.6, kd_vel_xy = 0.0;
   double kp_vel_z = 5.0, ki_vel_z = 2.0, kd_vel_z = 0.0;
-  double max_accel_xy = 6.0;       // m/s^2
-  double max_accel_z = 4.0;        // m/s^2, up and down
+  double max_accel_xy = 6.0;  // m/s^2
+  double max_accel_z = 4.0;   // m/s^2, up and down
   double max_tilt_deg = 35.0;
-  double integrator_limit = 3.0;   // m/s^2 of integral action (anti-windup)
-  bool drag_feedforward = true;    // feed the nominal drag at v_sp forward
+  double integrator_limit = 3.0;  // m/s^2 of integral action (anti-windup)
+  bool drag_feedforward = true;   // feed the nominal drag at v_sp forward
   // Attitude loop (P on quaternion error) -> body rate setpoint.
   double kp_att_rp = 6.0, kp_att_yaw = 3.0;
   double max_rate_rp = 4.0, max_rate_yaw = 2.0;  // rad/s
@@ -51,9 +51,9 @@ struct AutopilotOptions {
   double rate_integrator_limit = 5.0;  // rad/s^2 of integral action
   // Waypoint following.
   double acceptance_radius_m = 2.0;
-  double lookahead_s = 1.0;            // carrot distance = cruise speed * lookahead_s
-  double path_yaw_rate = 0.8;          // rad/s, heading change rate along the path
-  double path_decel = 2.0;             // m/s^2, braking for the last waypoint
+  double lookahead_s = 1.0;    // carrot distance = cruise speed * lookahead_s
+  double path_yaw_rate = 0.8;  // rad/s, heading change rate along the path
+  double path_decel = 2.0;     // m/s^2, braking for the last waypoint
 
   Status Validate() const;
 };

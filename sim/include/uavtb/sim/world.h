@@ -55,15 +55,19 @@ struct CameraMount {
 struct VehicleSpec {
   std::string name;                // prefix of every MJCF element of this vehicle
   std::string type = "quadrotor";  // only quadrotor for now
+  // Spawn pose; the rotors start at hover thrust (weight / 4) so an airborne
+  // start does not drop while the motors spin up.
   Vec3 start_pos = Vec3(0, 0, 30);
   double start_yaw_rad = 0.0;
-  // Livery: primary colour of arms/rotor guards, RGB in [0,1].
+  // Livery: colour of the arms and rotor discs, RGB in [0,1].
   Vec3 livery_rgb = Vec3(1.0, 0.35, 0.0);
   QuadrotorParams params;
   std::vector<CameraMount> cameras;
 };
 
-// A scripted object on a mocap body, moved along a piecewise-linear path.
+// A scripted object on a mocap body, moved along a piecewise-linear path
+// (held at the last point). Actors are drawn and labelled but take no part in
+// contacts.
 struct ActorSpec {
   std::string name;
   std::string shape = "box";  // box | sphere | cylinder | capsule
@@ -71,12 +75,12 @@ struct ActorSpec {
   // (radius, half-length). Positions are of the geom centre.
   Vec3 size = Vec3(0.5, 0.5, 0.5);
   Vec3 rgb = Vec3(0.6, 0.6, 0.6);
-  std::vector<double> times_s;   // strictly increasing, times_s[0] = 0
-  std::vector<Vec3> positions;   // same length as times_s
+  std::vector<double> times_s;  // strictly increasing, times_s[0] = 0
+  std::vector<Vec3> positions;  // same length as times_s
 };
 
 struct WorldSpec {
-  std::filesystem::path world_file;      // base MJCF, e.g. worlds/open_field.xml
+  std::filesystem::path world_file;        // base MJCF, e.g. worlds/open_field.xml
   std::filesystem::path vehicle_template;  // e.g. worlds/quadrotor.xml
   double timestep_s = 0.002;
   std::vector<VehicleSpec> vehicles;
@@ -89,10 +93,10 @@ struct WorldSpec {
 
 // An object that ground-truth labels can refer to: a vehicle or an actor.
 struct ObjectInfo {
-  int label_id = 0;     // 1-based, stable: vehicles first (spec order), then actors
+  int label_id = 0;  // 1-based, stable: vehicles first (spec order), then actors
   std::string name;
-  std::string kind;     // "vehicle" | "actor"
-  int body_id = -1;     // root body in the mjModel
+  std::string kind;           // "vehicle" | "actor"
+  int body_id = -1;           // root body in the mjModel
   std::vector<int> geom_ids;  // every geom of the object (subtree of body_id)
 };
 
@@ -106,8 +110,12 @@ Quat CameraQuatInBody(const Vec3& rpy_deg);
 // started. World routes them to uavtb::Log; tests assert this stays 0.
 int MujocoWarningCount();
 
-struct MjModelDeleter { void operator()(mjModel_* m) const; };
-struct MjDataDeleter { void operator()(mjData_* d) const; };
+struct MjModelDeleter {
+  void operator()(mjModel_* m) const;
+};
+struct MjDataDeleter {
+  void operator()(mjData_* d) const;
+};
 
 class World {
  public:
@@ -119,11 +127,10 @@ class World {
   // The composed MJCF text (for --dump-mjcf and debugging).
   const std::string& mjcf() const { return mjcf_; }
 
-  // Advances one physics step: advances the wind, applies per-vehicle drag
-  // (on the air-relative velocity) through xfrc_applied,
-  // then mj_step, then moves mocap actors to their positions at the new time
-  // and recomputes kinematics, so that after Step every pose in data()
-  // (bodies, geoms, cameras) refers to time().
+  // Advances one physics step: advances the wind, applies per-vehicle drag (on
+  // the air-relative velocity) through xfrc_applied, runs mj_step, then moves
+  // the mocap actors to the new time and recomputes kinematics, so that after
+  // Step every pose in data() (bodies, geoms, cameras) refers to time().
   void Step();
   Tick time() const { return time_; }
   Tick timestep() const { return timestep_; }

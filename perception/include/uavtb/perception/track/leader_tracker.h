@@ -38,8 +38,10 @@ struct LeaderTrackerOptions {
   double width_correction_px = 0.0;
   double bearing_sigma_px = 1.0;    // measurement noise, pixels
   double size_sigma_px = 1.0;       // width noise, pixels
-  double accel_sigma = 2.0;         // process noise, m/s^2 (white acceleration)
-  double init_speed_sigma = 10.0;   // m/s, velocity prior when a track starts
+  double accel_sigma = 3.0;         // process noise, m/s^2 (white acceleration)
+  // m/s, spread of the velocity prior when a track starts (the prior's mean is
+  // the follower's own velocity).
+  double init_speed_sigma = 5.0;
   double coast_s = 1.0;             // coasting before the track is declared lost
   double gate_sigma = 5.0;          // Mahalanobis gate for associating detections
   double min_heading_speed = 1.0;   // below this the heading estimate is held
