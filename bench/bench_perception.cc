@@ -39,10 +39,8 @@ cv::Mat SyntheticScene() {
   cv::rectangle(img, cv::Rect(420, kHorizon - 45, 60, 65), cv::Scalar(85, 110, 150), cv::FILLED);
   // Leader from behind: two rotor-disc ellipses and an arm bar, anti-aliased.
   const cv::Scalar livery(0, 89, 255);
-  cv::ellipse(img, cv::Point(318, 200), cv::Size(3, 1), 0, 0, 360, livery, cv::FILLED,
-              cv::LINE_AA);
-  cv::ellipse(img, cv::Point(327, 200), cv::Size(3, 1), 0, 0, 360, livery, cv::FILLED,
-              cv::LINE_AA);
+  cv::ellipse(img, cv::Point(318, 200), cv::Size(3, 1), 0, 0, 360, livery, cv::FILLED, cv::LINE_AA);
+  cv::ellipse(img, cv::Point(327, 200), cv::Size(3, 1), 0, 0, 360, livery, cv::FILLED, cv::LINE_AA);
   cv::line(img, cv::Point(318, 201), cv::Point(327, 201), livery, 1, cv::LINE_AA);
   return img;
 }

@@ -1,16 +1,14 @@
 // Formation controller (see the header for the law and the declared modes).
 //
-// Derivative term: with e = p_des - p_follower and p_des moving with the
-// leader, de/dt = v_leader + d/dt[Rz(psi)] offset - v_follower. Differencing
-// e would differentiate the estimate's range noise (tens of centimetres per
-// frame at 20 m) and kick on every re-initialisation; v_leader is already
-// the tracker's filtered velocity and v_follower is the clean ego velocity,
-// so kd acts on their difference. The heading-rate term is left out: the
-// heading itself comes from the filtered velocity and its derivative would
-// be noisier still.
+// Derivative term: with e = p_des - p_follower, de/dt = dp_des/dt -
+// v_follower. Differencing e would differentiate the estimate's range noise
+// (tens of centimetres per frame at 20 m) and kick on every
+// re-initialisation; dp_des/dt is instead built from the tracker's filtered
+// velocity and the filtered heading rate (v_des), and v_follower is the
+// clean ego velocity.
 //
 // Anti-windup: clamping plus conditional integration (Astrom & Hagglund,
-// "Advanced PID Control", 2006, sec. 3.5): an axis group (horizontal,
+// "Advanced PID Control", 2006, ch. 3, integrator windup): an axis group (horizontal,
 // vertical) keeps a new integral only if its command is unsaturated or the
 // new integral is smaller in magnitude.
 #include "uavtb/control/formation_controller.h"
@@ -118,7 +116,7 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   VelocityCommand cmd;
   cmd.stamp = input.now;
   cmd.mode = leader.state == perception::TrackState::kTracked ? FormationMode::kFollowing
-                                                               : FormationMode::kCoasting;
+                                                              : FormationMode::kCoasting;
   UpdateHeadingRate(options, leader, state);
   // The estimate describes the leader at its stamp; bring it to now.
   const double age_s =
@@ -135,8 +133,7 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   const Vec3 e_dot = v_des - input.ego.v_world;
 
   auto command = [&](const Vec3& integral) {
-    return Vec3(options.kff * v_des + options.kp * e + options.ki * integral +
-                options.kd * e_dot);
+    return Vec3(options.kff * v_des + options.kp * e + options.ki * integral + options.kd * e_dot);
   };
   if (cmd.mode == FormationMode::kFollowing && dt > 0) {
     const Vec3 candidate = ClampIntegral(options, state.integral + e * dt);
@@ -173,11 +170,15 @@ Status FormationOptions::Validate() const {
   if (!offset_leader_frame.allFinite()) {
     return Status::Error("formation: offset_leader_frame must be finite");
   }
-  for (const auto& [name, value] :
-       {std::pair{"kp", kp}, {"ki", ki}, {"kd", kd}, {"kff", kff},
-        {"integrator_limit", integrator_limit}, {"lost_hold_s", lost_hold_s},
-        {"max_extrapolation_s", max_extrapolation_s}, {"heading_rate_ff", heading_rate_ff},
-        {"heading_rate_tau_s", heading_rate_tau_s}}) {
+  for (const auto& [name, value] : {std::pair{"kp", kp},
+                                    {"ki", ki},
+                                    {"kd", kd},
+                                    {"kff", kff},
+                                    {"integrator_limit", integrator_limit},
+                                    {"lost_hold_s", lost_hold_s},
+                                    {"max_extrapolation_s", max_extrapolation_s},
+                                    {"heading_rate_ff", heading_rate_ff},
+                                    {"heading_rate_tau_s", heading_rate_tau_s}}) {
     if (Status s = NonNegative(name, value); !s.ok()) return s;
   }
   if (!(max_speed > 0)) {

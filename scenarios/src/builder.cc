@@ -5,8 +5,9 @@
 namespace uavtb::scenarios {
 namespace {
 
-sim::WorldSpec MakeWorldSpec(const Scenario& s) {
+sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
   sim::WorldSpec spec;
+  spec.seed = seed;
   spec.world_file = s.world_file;
   spec.vehicle_template = s.vehicle_template;
   spec.timestep_s = s.physics_dt_s;
@@ -23,6 +24,7 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s) {
     spec.vehicles.push_back(std::move(vs));
   }
   spec.actors = s.actors;
+  spec.wind = s.wind;
   return spec;
 }
 
@@ -38,7 +40,7 @@ int LabelIdOf(const sim::World& world, const std::string& name) {
 StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t seed) {
   auto run = std::make_unique<RunState>();
   run->seed = seed;
-  auto world = sim::World::Create(MakeWorldSpec(s));
+  auto world = sim::World::Create(MakeWorldSpec(s, seed));
   if (!world.ok()) return world.status();
   run->world = std::move(world).value();
   sim::World& w = *run->world;

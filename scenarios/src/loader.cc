@@ -104,6 +104,14 @@ constexpr Field<LeaderTrackerOptions> kTrackerFields[] = {
     {"min_heading_speed", &LeaderTrackerOptions::min_heading_speed, kNonNegative},
 };
 
+using sim::WindOptions;
+constexpr Field<WindOptions> kWindFields[] = {
+    {"mean", &WindOptions::mean_world},
+    {"gust_sigma_xy", &WindOptions::gust_sigma_xy, kNonNegative},
+    {"gust_sigma_z", &WindOptions::gust_sigma_z, kNonNegative},
+    {"gust_tau_s", &WindOptions::gust_tau_s, kPositive},
+};
+
 using control::FormationOptions;
 constexpr Field<FormationOptions> kGainFields[] = {
     {"kp", &FormationOptions::kp, kPositive},
@@ -135,14 +143,15 @@ class Parser {
     const std::optional<Map> top =
         Map::Open(root,
                   {"name", "description", "seed", "seeds", "duration", "physics_dt",
-                   "metrics_after", "world", "vehicle_template", "vehicles", "actors", "cameras",
-                   "controllers", "events", "expectations", "output"},
+                   "metrics_after", "world", "vehicle_template", "wind", "vehicles", "actors",
+                   "cameras", "controllers", "events", "expectations", "output"},
                   {"name", "duration", "world", "vehicles"});
     if (!top) return std::nullopt;
     ParseRun(*top);
     s_.world_file = ResolveFile(*top, "world", "world", "");
     s_.vehicle_template =
         ResolveFile(*top, "vehicle_template", "vehicle template", kDefaultVehicleTemplate);
+    ParseWind(*top);
     ForEach(*top, "vehicles", true, &Parser::ParseVehicle);
     ForEach(*top, "actors", false, &Parser::ParseActor);
     ForEach(*top, "cameras", false, &Parser::ParseCamera);
@@ -175,6 +184,24 @@ class Parser {
     m.Read("duration", s_.duration_s, kPositive);
     m.Read("physics_dt", s_.physics_dt_s, AboveUpTo(0, 0.01));
     m.Read("metrics_after", s_.metrics_after_s, Range{0, s_.duration_s, false, true});
+  }
+
+  // `wind: calm` turns the wind off; a mapping overrides sim::WindOptions.
+  void ParseWind(const Map& top) {
+    const std::optional<Value> v = top.Get("wind");
+    if (!v || doc_.failed()) return;
+    if (v->node().IsScalar()) {
+      if (v->AsString() == "calm") {
+        s_.wind.reset();
+      } else {
+        v->Fail("expected a mapping or 'calm', got " + v->Describe());
+      }
+      return;
+    }
+    sim::WindOptions wind;
+    ReadFields(top, "wind", kWindFields, wind);
+    CheckOptions(top, "wind", wind.Validate());
+    s_.wind = wind;
   }
 
   // Absolute, else relative to the scenario's folder, else DataRoot()/worlds.

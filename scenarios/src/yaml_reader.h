@@ -146,11 +146,11 @@ class Map {
 
 // An options struct field set by its key in a scenario (a table of these
 // lists a block's keys, ranges and targets in one place). `range` applies to
-// numbers only.
+// numbers (each component of a Vec3), not to bools.
 template <class Options>
 struct Field {
   std::string_view key;
-  std::variant<double Options::*, int Options::*, bool Options::*> member;
+  std::variant<double Options::*, int Options::*, bool Options::*, Vec3 Options::*> member;
   Range range = kAnyNumber;
 };
 

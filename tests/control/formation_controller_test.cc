@@ -79,7 +79,8 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
   for (int k = 0; k <= 30; ++k) {  // 2 s of estimates at 15 Hz, controller at the same rate
     FormationInput in = InFormation(FromSeconds(1.0) + k * 66'000);
     in.leader.heading_rad = kPi / 2 + omega * ToSeconds(k * 66'000);
-    in.leader.v_world = 6.0 * Vec3(std::cos(in.leader.heading_rad), std::sin(in.leader.heading_rad), 0);
+    in.leader.v_world =
+        6.0 * Vec3(std::cos(in.leader.heading_rad), std::sin(in.leader.heading_rad), 0);
     offset_world = RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
     in.ego.p_world = in.leader.p_world + offset_world;  // on the desired point
     in.ego.v_world = in.leader.v_world;
@@ -99,11 +100,10 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
   for (int k = 0; k < 3; ++k) {
     in.leader.stamp = in.now = FromSeconds(1.0) + k * 66'000;
     in.leader.heading_rad = kPi / 2 + 0.2 * k;
-    ComputeFormation(no_ff, in, state2, 0.066);
+    in.ego.p_world = in.leader.p_world + RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
+    cmd = ComputeFormation(no_ff, in, state2, 0.066);
   }
-  in.ego.p_world = in.leader.p_world + RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
-  EXPECT_NEAR((ComputeFormation(no_ff, in, state2, 0.066).v_world - in.leader.v_world).norm(), 0.0,
-              1e-9);
+  EXPECT_NEAR((cmd.v_world - in.leader.v_world).norm(), 0.0, 1e-9);
 }
 
 TEST(FormationControllerTest, SaturatesHorizontalSpeedAndClimb) {

@@ -8,7 +8,9 @@ namespace uavtb::perception::testing {
 
 Flight::Flight(const FlightOptions& options) : opt_(options) {}
 
-double Flight::turn_end_s() const { return opt_.turn_start_s + opt_.turn_deg / opt_.turn_rate_deg_s; }
+double Flight::turn_end_s() const {
+  return opt_.turn_start_s + opt_.turn_deg / opt_.turn_rate_deg_s;
+}
 
 double Flight::HeadingAt(double t_s) const {
   if (t_s <= opt_.turn_start_s) return 0.0;

@@ -60,7 +60,8 @@ TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
     if (t_s < 3.0) continue;
     const Vec3 p_world_cam = CameraCentre(cam, ego);
     all.Add(est.p_world, truth.p_world, p_world_cam);
-    if (t_s < testing::FlightOptions{}.turn_start_s) straight.Add(est.p_world, truth.p_world, p_world_cam);
+    if (t_s < testing::FlightOptions{}.turn_start_s)
+      straight.Add(est.p_world, truth.p_world, p_world_cam);
     if (t_s > flight.turn_end_s() + 3.0) {
       max_heading_err_deg = std::max(
           max_heading_err_deg, std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
@@ -111,7 +112,8 @@ TEST(LeaderTrackerTest, CoastsThenLosesExactlyAtCoastTime) {
   }
   const Tick last_seen = t - kFramePeriod;
   for (int k = 1; k <= 15; ++k) {
-    const LeaderEstimate est = tracker.Update({}, scene.cam, scene.ego, last_seen + k * kFramePeriod);
+    const LeaderEstimate est =
+        tracker.Update({}, scene.cam, scene.ego, last_seen + k * kFramePeriod);
     EXPECT_EQ(est.state, TrackState::kCoasting) << "frame " << k << " after the last detection";
     EXPECT_FALSE(est.has_measurement);
   }
@@ -126,7 +128,8 @@ TEST(LeaderTrackerTest, ReinitialisesAfterLost) {
   LeaderTracker tracker({});
   Rng rng(2, "test.tracker", "reinit");
   Tick t = 0;
-  for (int i = 0; i < 30; ++i, t += kFramePeriod) tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
+  for (int i = 0; i < 30; ++i, t += kFramePeriod)
+    tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
   for (int i = 0; i < 20; ++i, t += kFramePeriod) tracker.Update({}, scene.cam, scene.ego, t);
   ASSERT_EQ(tracker.Update({}, scene.cam, scene.ego, t).state, TrackState::kLost);
   t += kFramePeriod;
@@ -145,7 +148,8 @@ TEST(LeaderTrackerTest, GateRejectsOutlier) {
   LeaderTracker tracker({});
   Rng rng(3, "test.tracker", "gate");
   Tick t = 0;
-  for (int i = 0; i < 30; ++i, t += kFramePeriod) tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
+  for (int i = 0; i < 30; ++i, t += kFramePeriod)
+    tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
   // A larger blob elsewhere in the image: the true leader is still chosen.
   Detection outlier;
   outlier.box = cv::Rect2d(100, 300, 20, 8);

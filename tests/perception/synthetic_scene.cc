@@ -41,8 +41,8 @@ void AddStructures(cv::Mat& bgr, int horizon_row) {
 }
 
 void PaintAreaSampled(cv::Mat& bgr, const cv::Rect2d& bounds,
-                      const std::function<bool(double, double)>& inside,
-                      const cv::Vec3b& colour, int n) {
+                      const std::function<bool(double, double)>& inside, const cv::Vec3b& colour,
+                      int n) {
   const int c0 = std::max(0, static_cast<int>(std::floor(bounds.x + 0.5)));
   const int r0 = std::max(0, static_cast<int>(std::floor(bounds.y + 0.5)));
   const int c1 = std::min(bgr.cols - 1, static_cast<int>(std::ceil(bounds.br().x - 0.5)));

@@ -28,8 +28,8 @@ void AddStructures(cv::Mat& bgr, int horizon_row);
 // where inside(u, v) holds, estimated with n x n samples per pixel; only the
 // pixels overlapping `bounds` are visited.
 void PaintAreaSampled(cv::Mat& bgr, const cv::Rect2d& bounds,
-                      const std::function<bool(double, double)>& inside,
-                      const cv::Vec3b& colour, int n = 8);
+                      const std::function<bool(double, double)>& inside, const cv::Vec3b& colour,
+                      int n = 8);
 
 // A filled circle of diameter diameter_px centred at centre_px.
 void PaintDisc(cv::Mat& bgr, const Vec2& centre_px, double diameter_px,

@@ -272,6 +272,7 @@ TEST(OptionTablesTest, CoverEveryOptionsField) {
       << "LeaderTrackerOptions" << kHint;
   EXPECT_EQ(sizeof(control::FormationOptions), sizeof(Vec3) + 11 * sizeof(double))
       << "FormationOptions" << kHint;
+  EXPECT_EQ(sizeof(sim::WindOptions), sizeof(Vec3) + 3 * sizeof(double)) << "WindOptions" << kHint;
 }
 
 TEST_F(LoaderTest, ValidScenarioGetsItsValuesAndTheDefaults) {
@@ -366,6 +367,26 @@ TEST_F(LoaderTest, OverridesReachTheOptionsStructs) {
   EXPECT_EQ(s.seed, 7u);
   EXPECT_FALSE(s.output.video);
   EXPECT_DOUBLE_EQ(s.output.record_rate_hz, 25);
+}
+
+TEST_F(LoaderTest, WindIsLightGustsByDefaultCalmOrConfigured) {
+  StatusOr<Scenario> r = Load(kValid);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_TRUE(r->wind.has_value());
+  EXPECT_EQ(r->wind->gust_sigma_xy, sim::WindOptions().gust_sigma_xy);
+  r = Load(Valid("duration: 30\n", "duration: 30\nwind: calm\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_FALSE(r->wind.has_value());
+  r = Load(Valid("duration: 30\n", "duration: 30\nwind: {mean: [3, -1, 0], gust_tau_s: 5}\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_TRUE(r->wind.has_value());
+  EXPECT_EQ(r->wind->mean_world, Vec3(3, -1, 0));
+  EXPECT_DOUBLE_EQ(r->wind->gust_tau_s, 5);
+  EXPECT_EQ(r->wind->gust_sigma_z, sim::WindOptions().gust_sigma_z);
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nwind: strong\n")),
+            "s.yaml:3: key 'wind': expected a mapping or 'calm', got 'strong'");
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nwind: {gust_tau_s: 0}\n")),
+            "s.yaml:3: key 'wind.gust_tau_s': gust_tau_s must be > 0, got 0");
 }
 
 TEST_F(LoaderTest, ActorsAndOtherEventsLoad) {

@@ -20,7 +20,7 @@ Scenario Load(const std::string& file) {
   return s.value();
 }
 
-RunResult Run(const Scenario& s, RunOptions options = {}) {
+RunResult RunToEnd(const Scenario& s, RunOptions options = {}) {
   if (options.out_dir.empty()) options.write_outputs = false;
   auto r = RunScenario(s, options);
   EXPECT_TRUE(r.ok()) << r.status().message();
@@ -35,7 +35,7 @@ std::string ReadFile(const std::filesystem::path& p) {
 }
 
 TEST(ScenarioRunTest, DefaultScenarioHoldsFormationFromPixels) {
-  const RunResult r = Run(Load("leader_follower.yaml"));
+  const RunResult r = RunToEnd(Load("leader_follower.yaml"));
   EXPECT_TRUE(r.passed);
   EXPECT_LE(*r.Metric("formation_error_rms"), 1.5);
   EXPECT_LE(*r.Metric("formation_error_max"), 4.0);
@@ -49,8 +49,8 @@ TEST(ScenarioRunTest, BlackoutLosesTrackAndFormationWhileControlStaysBlind) {
   Scenario clear = blackout;
   clear.events.clear();
 
-  const RunResult with = Run(blackout);
-  const RunResult without = Run(clear);
+  const RunResult with = RunToEnd(blackout);
+  const RunResult without = RunToEnd(clear);
   // Without the blackout the same scenario holds formation ...
   EXPECT_LE(*without.Metric("formation_error_max"), 4.0);
   EXPECT_LE(*without.Metric("longest_lost_s"), 0.5);
@@ -68,12 +68,12 @@ TEST(ScenarioRunTest, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDiffers) {
   o.video = false;
   o.plots = false;
   o.out_dir = base / "a";
-  Run(s, o);
+  RunToEnd(s, o);
   o.out_dir = base / "b";
-  Run(s, o);
+  RunToEnd(s, o);
   o.out_dir = base / "c";
   o.seed = s.seed + 1;
-  Run(s, o);
+  RunToEnd(s, o);
   for (const char* f : {"report.json", "timeseries.csv"}) {
     const std::string a = ReadFile(base / "a" / f), b = ReadFile(base / "b" / f),
                       c = ReadFile(base / "c" / f);

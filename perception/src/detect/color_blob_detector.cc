@@ -26,7 +26,7 @@ Status CheckRange(const char* name_min, int lo, const char* name_max, int hi, in
 }
 
 // Pixels of empty space between two boxes along x and y (0 when they touch or
-// overlap); boxes are merged when the larger of the two is within the gap.
+// overlap); blobs are merged when the larger of the two is <= merge_gap_px.
 int BoxGapPx(const cv::Rect& a, const cv::Rect& b) {
   const int gap_x = std::max(a.x, b.x) - std::min(a.x + a.width, b.x + b.width);
   const int gap_y = std::max(a.y, b.y) - std::min(a.y + a.height, b.y + b.height);
@@ -43,7 +43,7 @@ int FindRoot(std::vector<int>& parent, int i) {
 }
 
 struct Blob {
-  cv::Rect box;       // pixel-index bounds (cv::Rect convention)
+  cv::Rect box;  // pixel-index bounds (cv::Rect convention)
   double area_px = 0;
   Vec2 sum_px = Vec2::Zero();  // area-weighted sum of pixel centres
 };
@@ -79,8 +79,8 @@ class ColorBlobDetector final : public Detector {
       cv::morphologyEx(mask_(roi), closed_roi, cv::MORPH_CLOSE, kernel_);
     }
 
-    const int n = cv::connectedComponentsWithStats(closed_roi, labels_, stats_, centroids_, 8,
-                                                   CV_32S);
+    const int n =
+        cv::connectedComponentsWithStats(closed_roi, labels_, stats_, centroids_, 8, CV_32S);
     return MergeAndScore(Components(n, roi.tl()), frame.image);
   }
 

@@ -18,8 +18,7 @@ double Dist2(const cv::Vec3b& p, const cv::Vec3d& bg) {
 }
 
 // Median colour of the ring's outline, skipping target pixels.
-std::optional<cv::Vec3d> RingMedian(const cv::Mat& bgr, const cv::Mat& mask,
-                                    const cv::Rect& ring) {
+std::optional<cv::Vec3d> RingMedian(const cv::Mat& bgr, const cv::Mat& mask, const cv::Rect& ring) {
   std::array<std::vector<int>, 3> samples;
   auto sample = [&](int x, int y) {
     if (mask.at<uchar>(y, x)) return;
@@ -89,8 +88,8 @@ double Crossing(const std::vector<double>& profile, int from, int step, double t
 
 }  // namespace
 
-std::optional<Vec2> SubpixelExtentX(const cv::Mat& bgr, const cv::Mat& mask,
-                                    const cv::Mat& support, const cv::Rect& box, double level) {
+std::optional<Vec2> SubpixelExtentX(const cv::Mat& bgr, const cv::Mat& mask, const cv::Mat& support,
+                                    const cv::Rect& box, double level) {
   const cv::Rect ring(box.x - 2, box.y - 2, box.width + 4, box.height + 4);
   if ((ring & cv::Rect(0, 0, bgr.cols, bgr.rows)) != ring) return std::nullopt;
   const std::optional<cv::Vec3d> bg = RingMedian(bgr, mask, ring);
@@ -115,7 +114,8 @@ std::optional<Vec2> SubpixelExtentX(const cv::Mat& bgr, const cv::Mat& mask,
   // Reference chord near each edge: the peak over the fifth of the box next
   // to it (for a quadrotor from behind, the outer part of a rotor disc, whose
   // centre lies 22 % in; not the arms and body further in).
-  const int window = std::min(box.width, std::max(2, static_cast<int>(std::lround(0.2 * box.width))));
+  const int window =
+      std::min(box.width, std::max(2, static_cast<int>(std::lround(0.2 * box.width))));
   const double ref_left = *std::max_element(profile.begin() + 1, profile.begin() + 1 + window);
   const double ref_right = *std::max_element(profile.end() - 1 - window, profile.end() - 1);
   if (ref_left <= 0 || ref_right <= 0) return std::nullopt;

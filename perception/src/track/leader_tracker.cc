@@ -1,9 +1,10 @@
 // Leader tracker: size-and-bearing measurement + constant-velocity Kalman
-// filter in the world frame. Filter equations follow Bar-Shalom, Li and
+// filter in the world frame. The filter follows Bar-Shalom, Li and
 // Kirubarajan, "Estimation with Applications to Tracking and Navigation"
-// (2001): the discrete white-noise acceleration model (sec. 6.3.3) and the
-// chi-square validation gate (sec. 3.4.4 / 7.2); the covariance update uses
-// the Joseph form for numerical robustness.
+// (2001): the discrete white-noise acceleration model (sec. 6.3.2), the
+// validation gate d^2 = nu' S^-1 nu <= gate_sigma^2 with nearest-neighbour
+// association, and the Joseph form of the covariance update (numerically
+// robust with the very anisotropic measurement covariance).
 #include "uavtb/perception/track/leader_tracker.h"
 
 #include <cmath>
@@ -20,9 +21,9 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 // One detection turned into a world-frame position measurement.
 struct LeaderTracker::Measurement {
-  Vec3 p_world;   // measured leader position
-  Mat3 cov_world; // its covariance
-  Vec3 p_cam;     // the same point in the camera frame
+  Vec3 p_world;    // measured leader position
+  Mat3 cov_world;  // its covariance
+  Vec3 p_cam;      // the same point in the camera frame
   const Detection* detection;
   bool bearing_only;  // box touched the image border: width unusable
 };
@@ -214,10 +215,12 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
 }
 
 Status LeaderTrackerOptions::Validate() const {
-  for (const auto& [name, value] :
-       {std::pair{"leader_span_m", leader_span_m}, {"bearing_sigma_px", bearing_sigma_px},
-        {"size_sigma_px", size_sigma_px}, {"accel_sigma", accel_sigma},
-        {"init_speed_sigma", init_speed_sigma}, {"gate_sigma", gate_sigma}}) {
+  for (const auto& [name, value] : {std::pair{"leader_span_m", leader_span_m},
+                                    {"bearing_sigma_px", bearing_sigma_px},
+                                    {"size_sigma_px", size_sigma_px},
+                                    {"accel_sigma", accel_sigma},
+                                    {"init_speed_sigma", init_speed_sigma},
+                                    {"gate_sigma", gate_sigma}}) {
     if (Status s = Positive(name, value); !s.ok()) return s;
   }
   if (!(coast_s >= 0)) {

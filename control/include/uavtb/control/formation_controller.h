@@ -1,12 +1,20 @@
 // Formation controller: keeps the follower at an offset expressed in the
 // estimated leader's heading frame, from estimates alone (no ground truth).
 //
-//   p_leader = p_est + v_est * (now - stamp)   (estimate brought to `now`)
-//   p_des = p_leader + Rz(heading_leader) * offset
-//   v_cmd = kff * v_leader + kp * e + ki * ∫e + kd * de/dt,  e = p_des - p_follower
-//   de/dt ≈ v_leader - v_follower (the heading-rate term of dp_des/dt is
-//           neglected; no differentiation of the noisy estimate)
+//   p_leader = p_est + v_est * age,  psi = psi_est + omega * age
+//              (the estimate brought from its stamp to `now`, age <= max_extrapolation_s)
+//   p_des = p_leader + Rz(psi) * offset
+//   v_des = v_leader + heading_rate_ff * omega * z x (Rz(psi) * offset)
+//              (velocity of the desired point; omega is the leader's heading
+//              rate, differenced from successive estimates and low-passed)
+//   v_cmd = kff * v_des + kp * e + ki * ∫e + kd * de/dt,  e = p_des - p_follower
+//   de/dt = v_des - v_follower (from filtered estimates and the ego velocity,
+//           never a difference of the noisy position estimate)
 //   yaw_cmd = bearing from follower to the estimated leader (keeps it in view)
+//
+// The omega term matters with a long trailing offset: at 20 m, a leader
+// turning at 15 deg/s moves the desired point sideways at 5 m/s, which the
+// leader's velocity alone does not predict.
 //
 // Modes: following while the leader is tracked; coasting on the tracker's
 // prediction (the integrator is frozen: no new information); lost behaviour
@@ -26,7 +34,7 @@ namespace uavtb::control {
 struct FormationOptions {
   Vec3 offset_leader_frame = Vec3(-20.0, 0.0, 0.0);  // metres: behind the leader
   double kp = 0.6, ki = 0.02, kd = 0.1;
-  double kff = 1.0;               // feed-forward weight of the leader velocity
+  double kff = 1.0;               // feed-forward weight of v_des
   double integrator_limit = 2.0;  // m/s of integral action
   double max_speed = 12.0;        // m/s, horizontal
   double max_climb = 3.0;         // m/s
@@ -64,12 +72,12 @@ struct FormationState {
   Vec3 integral = Vec3::Zero();    // ∫e dt, m·s
   Vec3 prev_error = Vec3::Zero();  // error of the last following/coasting command
   bool has_prev = false;
-  Tick lost_since = -1;            // first tick the track was seen lost; -1 when not lost
-  VelocityCommand last;            // last following/coasting command (held when lost)
+  Tick lost_since = -1;  // first tick the track was seen lost; -1 when not lost
+  VelocityCommand last;  // last following/coasting command (held when lost)
   bool has_last = false;
   double leader_heading_rate = 0;  // filtered, rad/s
   double prev_leader_heading = 0;
-  Tick prev_leader_stamp = -1;     // stamp of the last estimate seen; -1 none
+  Tick prev_leader_stamp = -1;  // stamp of the last estimate seen; -1 none
 };
 
 VelocityCommand ComputeFormation(const FormationOptions& options, const FormationInput& input,

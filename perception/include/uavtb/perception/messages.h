@@ -18,8 +18,8 @@ struct Detection {
   // its centre is box.x + box.width / 2. (cv::Rect(box) for drawing rounds.)
   cv::Rect2d box;
   Vec2 centroid_px = Vec2::Zero();  // mean of the blob's pixel centres
-  double area_px = 0;         // pixels in the blob
-  double score = 0;           // detector confidence in [0, 1]
+  double area_px = 0;               // pixels in the blob
+  double score = 0;                 // detector confidence in [0, 1]
 };
 using Detections = std::vector<Detection>;
 
@@ -31,13 +31,13 @@ struct LeaderEstimate {
   Tick stamp = 0;
   Tick available = 0;
   TrackState state = TrackState::kLost;
-  bool has_measurement = false;   // this update used a detection
-  Vec3 p_world = Vec3::Zero();    // estimated leader position (world frame)
-  Vec3 v_world = Vec3::Zero();    // estimated leader velocity
-  double heading_rad = 0;         // estimated leader heading (from velocity)
-  Vec3 p_cam = Vec3::Zero();      // last measured relative position, camera frame
-  double range_m = 0;             // estimated range from the follower
-  Detection detection;            // the detection used (if has_measurement)
+  bool has_measurement = false;  // this update used a detection
+  Vec3 p_world = Vec3::Zero();   // estimated leader position (world frame)
+  Vec3 v_world = Vec3::Zero();   // estimated leader velocity
+  double heading_rad = 0;        // estimated leader heading (from velocity)
+  Vec3 p_cam = Vec3::Zero();     // last measured relative position, camera frame
+  double range_m = 0;            // estimated range from the follower
+  Detection detection;           // the detection used (if has_measurement)
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 

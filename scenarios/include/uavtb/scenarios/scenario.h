@@ -101,6 +101,8 @@ struct Scenario {
   std::vector<ControllerConfig> controllers;
   std::vector<EventConfig> events;
   std::vector<ExpectationConfig> expectations;
+  // Wind felt by every vehicle (default: light gusts, so seeds differ); nullopt: calm.
+  std::optional<sim::WindOptions> wind = sim::WindOptions{};
   OutputConfig output;
 };
 

@@ -4,12 +4,11 @@
 // apparent size with the leader's known span: depth z = fx * span / width_px
 // (pinhole: a segment of length span across the line of sight at depth z
 // covers fx * span / z pixels), and the measured point is the centre ray
-// scaled to that depth. The measurement, rotated into the world frame with the follower's own (ego) pose,
-// feeds a constant-velocity Kalman filter (state: position, velocity) whose
-// measurement covariance is anisotropic (range is much less certain than
-// bearing). Track state: tracked while detections arrive, coasting up to
-// `coast_s` without one, lost after that (ARCHITECTURE.md: a lost track is a
-// value, not an error).
+// scaled to that depth. The measurement, rotated into the world frame with the follower's own (ego)
+// pose, feeds a constant-velocity Kalman filter (state: position, velocity) whose measurement
+// covariance is anisotropic (range is much less certain than bearing). Track state: tracked while
+// detections arrive, coasting up to `coast_s` without one, lost after that (ARCHITECTURE.md: a lost
+// track is a value, not an error).
 #pragma once
 
 #include "uavtb/core/status.h"
@@ -36,15 +35,15 @@ struct LeaderTrackerOptions {
   // default HSV box), so the box is slightly narrower than the silhouette;
   // measured on area-sampled synthetic renders (tests/perception).
   double width_correction_px = 0.0;
-  double bearing_sigma_px = 1.0;    // measurement noise, pixels
-  double size_sigma_px = 1.0;       // width noise, pixels
-  double accel_sigma = 3.0;         // process noise, m/s^2 (white acceleration)
+  double bearing_sigma_px = 1.0;  // measurement noise, pixels
+  double size_sigma_px = 1.0;     // width noise, pixels
+  double accel_sigma = 3.0;       // process noise, m/s^2 (white acceleration)
   // m/s, spread of the velocity prior when a track starts (the prior's mean is
   // the follower's own velocity).
   double init_speed_sigma = 5.0;
-  double coast_s = 1.0;             // coasting before the track is declared lost
-  double gate_sigma = 5.0;          // Mahalanobis gate for associating detections
-  double min_heading_speed = 1.0;   // below this the heading estimate is held
+  double coast_s = 1.0;            // coasting before the track is declared lost
+  double gate_sigma = 5.0;         // Mahalanobis gate for associating detections
+  double min_heading_speed = 1.0;  // below this the heading estimate is held
   Status Validate() const;
 };
 
