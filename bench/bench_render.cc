@@ -1,14 +1,16 @@
 // Render cost per frame on the real world: open_field.xml with a leader 20 m
 // ahead of a follower whose nose cameras (320x240, 640x480, 1280x720) render
-// it. Three request levels: colour only; colour + depth; colour + depth +
-// segmentation + labels (with unoccluded counts). Counters break each frame
-// down as RenderTimings does (ms per frame, averaged over iterations).
+// it. Request levels: colour only; colour + depth; colour + depth +
+// segmentation + labels (with unoccluded counts); colour + labels. Counters
+// break each frame down as RenderTimings does (ms per frame, averaged over
+// iterations); proc_cpu_ms is the CPU time of all threads per frame.
 //
 //   bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   UAVTB_BENCH_WORLD=/path/to/variant.xml bench_render ...   (another base world)
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -27,7 +29,11 @@ constexpr Resolution kResolutions[] = {
 
 sim::WorldSpec BenchSpec() {
   sim::WorldSpec spec;
-  spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
+  // UAVTB_BENCH_WORLD compares variants of the base world (MSAA, plane grid).
+  const char* world_override = std::getenv("UAVTB_BENCH_WORLD");
+  spec.world_file = world_override != nullptr
+                        ? std::string(world_override)
+                        : std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
   spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
   sim::VehicleSpec leader;
   leader.name = "leader";
@@ -83,7 +89,9 @@ double ProcessCpuMs() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
-enum Level { kRgb = 0, kRgbDepth = 1, kAll = 2 };
+// kRgbLabels is what a closed-loop run needs (image for perception, labels
+// for metrics); kAll is what datagen needs.
+enum Level { kRgb = 0, kRgbDepth = 1, kAll = 2, kRgbLabels = 3 };
 
 void BM_Render(benchmark::State& state) {
   Bench& bench = GetBench();
@@ -94,8 +102,9 @@ void BM_Render(benchmark::State& state) {
   const Resolution& resolution = kResolutions[state.range(0)];
   const auto level = static_cast<Level>(state.range(1));
   RenderRequest request;
-  request.depth = level >= kRgbDepth;
-  request.segmentation = request.labels = request.visibility = level >= kAll;
+  request.depth = level == kRgbDepth || level == kAll;
+  request.segmentation = level == kAll;
+  request.labels = request.visibility = level == kAll || level == kRgbLabels;
   const std::string camera = std::string("follower/") + resolution.camera;
 
   GroundTruth truth;
@@ -117,6 +126,7 @@ void BM_Render(benchmark::State& state) {
     sum.gl_draw_ms += t.gl_draw_ms;
     sum.gl_read_ms += t.gl_read_ms;
     sum.drawn_geoms = t.drawn_geoms;
+    sum.draw_calls = t.draw_calls;
   }
   const auto avg = benchmark::Counter::kAvgIterations;
   state.counters["proc_cpu_ms"] = benchmark::Counter(ProcessCpuMs() - cpu_start_ms, avg);
@@ -128,13 +138,14 @@ void BM_Render(benchmark::State& state) {
   state.counters["draw_ms"] = benchmark::Counter(sum.gl_draw_ms, avg);
   state.counters["read_ms"] = benchmark::Counter(sum.gl_read_ms, avg);
   state.counters["geoms"] = sum.drawn_geoms;
-  static const char* kLevelNames[] = {"rgb", "rgb+depth", "rgb+depth+seg+labels"};
+  state.counters["draws"] = sum.draw_calls;
+  static const char* kLevelNames[] = {"rgb", "rgb+depth", "rgb+depth+seg+labels", "rgb+labels"};
   state.SetLabel(std::to_string(resolution.width) + "x" + std::to_string(resolution.height) + " " +
                  kLevelNames[level]);
 }
 
 BENCHMARK(BM_Render)
-    ->ArgsProduct({{0, 1, 2}, {kRgb, kRgbDepth, kAll}})
+    ->ArgsProduct({{0, 1, 2}, {kRgb, kRgbDepth, kAll, kRgbLabels}})
     ->ArgNames({"res", "level"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();  // llvmpipe rasterises on its own threads

@@ -14,6 +14,7 @@ vehicles:
   - name: leader
     start: {position: [0, 0, 30], yaw_deg: 0}
     livery: [1.0, 0.35, 0.0]
+    autopilot: {turn_radius_m: 40}   # coordinated turns instead of sharp corners
     path:
       - {position: [150, 0, 30], speed: 6}
       - {position: [320, 170, 30], speed: 6}

@@ -1,5 +1,6 @@
 add_library(uavtb_sim
   src/autopilot.cc
+  src/path_fillet.cc
   src/mjcf_composer.cc
   src/wind.cc
   src/world.cc)

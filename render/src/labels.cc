@@ -18,16 +18,6 @@ ObjectLabel PoseLabel(const Vec3& p_world_cam, const Mat3& R_world_cam, const Ve
   return label;
 }
 
-void SceneRenderer::SaveScene() {
-  scene_ngeom_ = scn_.ngeom;
-  std::copy(scn_.geoms, scn_.geoms + scn_.ngeom, scene_geoms_.begin());
-}
-
-void SceneRenderer::RestoreScene() {
-  std::copy(scene_geoms_.begin(), scene_geoms_.begin() + scene_ngeom_, scn_.geoms);
-  scn_.ngeom = scene_ngeom_;
-}
-
 int SceneRenderer::CountUnoccluded(const CameraView& view, int index, RenderTimings* timings) {
   // The object's geoms alone, and the image rectangle their bounding spheres
   // can cover: only that much is read back.
@@ -35,17 +25,15 @@ int SceneRenderer::CountUnoccluded(const CameraView& view, int index, RenderTimi
   cv::Rect bounds;
   for (int i = 0; i < scene_ngeom_; ++i) {
     if (object_of_scene_geom_[i] != index) continue;
-    const mjvGeom& geom = scene_geoms_[i];
-    scn_.geoms[n++] = geom;
-    bounds |= frustum_->ImageBounds(Vec3(geom.pos[0], geom.pos[1], geom.pos[2]),
-                                    m_->geom_rbound[geom.objid]);
+    scn_.geoms[n++] = scene_geoms_[i];
+    bounds |= GeomBounds(scene_geoms_[i], view);
   }
   scn_.ngeom = n;
   if (n == 0 || bounds.empty()) return 0;
   Draw(view, /*segmentation=*/true, timings);
   // OpenGL rows count from the bottom.
   const mjrRect rect{bounds.x, view.height - bounds.y - bounds.height, bounds.width, bounds.height};
-  Read(rect, seg_.data(), nullptr, timings);
+  Read(rect, /*segmentation=*/true, seg_.data(), nullptr, timings);
   ++timings->unoccluded_passes;
   return CountCoveredPixels(seg_.data(), bounds.width, bounds.height);
 }
@@ -59,7 +47,6 @@ void SceneRenderer::MakeLabels(const mjData* d, const CameraView& view,
                          d->cam_xpos[3 * view.cam_id + 2]);
   const Mat3 R_world_cam = CameraRotationInWorld(d, view.cam_id);
 
-  bool scene_saved = false;
   truth->labels.reserve(objects_.size());
   for (size_t i = 0; i < objects_.size(); ++i) {
     const sim::ObjectInfo& object = objects_[i];
@@ -87,8 +74,6 @@ void SceneRenderer::MakeLabels(const mjData* d, const CameraView& view,
     const bool candidate = with_unoccluded && visible[i] &&
                            (label.in_view || (uv_origin && camera.InImage(*uv_origin)));
     if (candidate) {
-      if (!scene_saved) SaveScene();
-      scene_saved = true;
       label.unoccluded_px = CountUnoccluded(view, static_cast<int>(i), timings);
       // The object alone covers at least what it shows among the others;
       // clamp against rasterisation ties at shared edges.
@@ -99,7 +84,6 @@ void SceneRenderer::MakeLabels(const mjData* d, const CameraView& view,
     }
     truth->labels.push_back(std::move(label));
   }
-  if (scene_saved) RestoreScene();
   timings->labels_ms = labels_time.ms();
 }
 

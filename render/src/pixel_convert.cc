@@ -42,19 +42,20 @@ void PixelStats::Add(int u, int v) {
   ++count;
 }
 
-void DecodeSegmentation(const unsigned char* rgb, int width, int height,
+void DecodeSegmentation(const unsigned char* rgb, const cv::Rect& rect,
                         const std::vector<std::uint16_t>& label_of_color, cv::Mat* object_id,
                         std::vector<PixelStats>* stats) {
-  object_id->create(height, width, CV_16UC1);
+  if (object_id != nullptr) object_id->create(rect.height, rect.width, CV_16UC1);
   const std::uint32_t num_colors = static_cast<std::uint32_t>(label_of_color.size());
-  for (int v = 0; v < height; ++v) {
-    const unsigned char* src = rgb + static_cast<size_t>(height - 1 - v) * width * 3;
-    std::uint16_t* dst = object_id->ptr<std::uint16_t>(v);
-    for (int u = 0; u < width; ++u, src += 3) {
+  for (int row = 0; row < rect.height; ++row) {
+    const unsigned char* src = rgb + static_cast<size_t>(rect.height - 1 - row) * rect.width * 3;
+    std::uint16_t* dst = object_id != nullptr ? object_id->ptr<std::uint16_t>(row) : nullptr;
+    const int v = rect.y + row;
+    for (int col = 0; col < rect.width; ++col, src += 3) {
       const std::uint32_t color = src[0] | (src[1] << 8) | (src[2] << 16);
       const std::uint16_t label = color < num_colors ? label_of_color[color] : 0;
-      dst[u] = label;
-      if (label != 0) (*stats)[label].Add(u, v);
+      if (dst != nullptr) dst[col] = label;
+      if (label != 0) (*stats)[label].Add(rect.x + col, v);
     }
   }
 }

@@ -29,9 +29,11 @@ struct PixelStats {
 // Decodes MuJoCo's mjRND_IDCOLOR colours: colour = segid + 1 = r + 256 g +
 // 65536 b, 0 for background. label_of_color[segid + 1] gives the label id
 // (0 for geoms that belong to no object); colours beyond its size read as
-// background. object_id: CV_16UC1, top-down. stats[label] accumulates every
-// non-zero label (stats must be sized to the largest label + 1).
-void DecodeSegmentation(const unsigned char* rgb, int width, int height,
+// background. rgb is the read-back (rows bottom-up) of the image rectangle
+// `rect`. object_id, when given: CV_16UC1 of rect's size, top-down.
+// stats[label] accumulates every non-zero label in image coordinates (stats
+// must be sized to the largest label + 1).
+void DecodeSegmentation(const unsigned char* rgb, const cv::Rect& rect,
                         const std::vector<std::uint16_t>& label_of_color, cv::Mat* object_id,
                         std::vector<PixelStats>* stats);
 

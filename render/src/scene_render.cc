@@ -31,6 +31,7 @@ SceneRenderer::SceneRenderer(const mjModel* m, std::vector<sim::ObjectInfo> obje
   mjv_defaultOption(&opt_);
   mjv_defaultCamera(&cam_);
   mjr_defaultContext(&con_);
+  mjr_defaultContext(&segmentation_con_);
 }
 
 StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(
@@ -60,6 +61,18 @@ StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(
   if (r->con_.offFBO == 0) {
     return Status::Error("render: MuJoCo could not create its off-screen framebuffer");
   }
+  if (m->vis.quality.offsamples > 0) {
+    // mjr_makeContext reads the model only during the call and takes the
+    // sample count from it: a shallow copy with offsamples = 0 shares every
+    // array and changes nothing else.
+    mjModel single_sample = *m;
+    single_sample.vis.quality.offsamples = 0;
+    mjr_makeContext(&single_sample, &r->segmentation_con_, mjFONTSCALE_50);
+    if (r->segmentation_con_.offFBO == 0) {
+      return Status::Error("render: MuJoCo could not create the segmentation framebuffer");
+    }
+    r->has_segmentation_con_ = true;
+  }
   mjv_makeScene(m, &r->scn_, m->ngeom + kExtraSceneGeoms);
 
   r->object_of_geom_.assign(m->ngeom, -1);
@@ -81,7 +94,10 @@ StatusOr<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(
 
 SceneRenderer::~SceneRenderer() {
   // GL objects can only be freed with their context current.
-  if (MakeGlContextCurrent().ok()) mjr_freeContext(&con_);
+  if (MakeGlContextCurrent().ok()) {
+    mjr_freeContext(&con_);
+    if (has_segmentation_con_) mjr_freeContext(&segmentation_con_);
+  }
   mjv_freeScene(&scn_);
 }
 
@@ -115,8 +131,6 @@ Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vecto
                          " objects, the table has " + std::to_string(objects_.size()));
   }
   if (Status gl = MakeGlContextCurrent(); !gl.ok()) return gl;
-  // Another SceneRenderer may have bound its own framebuffer since.
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
 
   const bool want_depth = truth != nullptr && request.depth;
   const bool want_labels = truth != nullptr && request.labels;
@@ -131,11 +145,13 @@ Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vecto
   if (truth == nullptr) return Status::Ok();
   if (!want_depth) truth->depth_m.release();
   truth->labels.clear();
-  if (want_segmentation || want_labels) {
-    RenderSegmentation(view, want_segmentation ? &truth->object_id : &object_id_scratch_, timings);
-  }
   if (!want_segmentation) truth->object_id.release();
-  if (want_labels) MakeLabels(d, view, visible, request.visibility, truth, timings);
+  if (want_segmentation || want_labels) {
+    SaveScene();
+    RenderSegmentation(view, want_segmentation ? &truth->object_id : nullptr, timings);
+    if (want_labels) MakeLabels(d, view, visible, request.visibility, truth, timings);
+    RestoreScene();
+  }
   return Status::Ok();
 }
 
@@ -197,21 +213,26 @@ bool SceneRenderer::OffscreenGeomsMatter() const {
 
 void SceneRenderer::Draw(const CameraView& view, bool segmentation, RenderTimings* timings) {
   Stopwatch draw_time;
+  mjrContext* con = Context(segmentation);
+  // Binds this context's framebuffer: another pass or renderer may have
+  // bound its own since.
+  mjr_setBuffer(mjFB_OFFSCREEN, con);
   scn_.flags[mjRND_SEGMENT] = segmentation;
   scn_.flags[mjRND_IDCOLOR] = segmentation;
-  mjr_render(Viewport(view), &scn_, &con_);
+  mjr_render(Viewport(view), &scn_, con);
   // llvmpipe rasterises asynchronously; finishing here charges the drawing to
   // the draw and not to the read-back that would wait for it anyway.
   glFinish();
   scn_.flags[mjRND_SEGMENT] = 0;
   scn_.flags[mjRND_IDCOLOR] = 0;
   timings->gl_draw_ms += draw_time.ms();
+  ++timings->draw_calls;
 }
 
-void SceneRenderer::Read(const mjrRect& rect, unsigned char* rgb, float* depth,
+void SceneRenderer::Read(const mjrRect& rect, bool segmentation, unsigned char* rgb, float* depth,
                          RenderTimings* timings) {
   Stopwatch read_time;
-  mjr_readPixels(rgb, depth, rect, &con_);
+  mjr_readPixels(rgb, depth, rect, Context(segmentation));
   timings->gl_read_ms += read_time.ms();
 }
 
@@ -220,7 +241,8 @@ void SceneRenderer::RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* d
   Stopwatch color_time;
   Draw(view, /*segmentation=*/false, timings);
   // Depth comes with the colour read: one multisample resolve for both.
-  Read(Viewport(view), rgb_.data(), depth_m != nullptr ? depth_.data() : nullptr, timings);
+  Read(Viewport(view), /*segmentation=*/false, rgb_.data(),
+       depth_m != nullptr ? depth_.data() : nullptr, timings);
   RgbBottomUpToBgr(rgb_.data(), view.width, view.height, bgr);
   timings->rgb_ms = color_time.ms();
   if (depth_m == nullptr) return;
@@ -233,15 +255,68 @@ void SceneRenderer::RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* d
   timings->depth_ms = depth_time.ms();
 }
 
+void SceneRenderer::SaveScene() {
+  scene_ngeom_ = scn_.ngeom;
+  std::copy(scn_.geoms, scn_.geoms + scn_.ngeom, scene_geoms_.begin());
+}
+
+void SceneRenderer::RestoreScene() {
+  std::copy(scene_geoms_.begin(), scene_geoms_.begin() + scene_ngeom_, scn_.geoms);
+  scn_.ngeom = scene_ngeom_;
+}
+
+cv::Rect SceneRenderer::GeomBounds(const mjvGeom& geom, const CameraView& view) const {
+  if (geom.objtype != mjOBJ_GEOM || geom.objid < 0 || geom.objid >= m_->ngeom ||
+      geom.type == mjGEOM_PLANE || geom.type == mjGEOM_HFIELD) {
+    return cv::Rect(0, 0, view.width, view.height);
+  }
+  return frustum_->ImageBounds(Vec3(geom.pos[0], geom.pos[1], geom.pos[2]),
+                               m_->geom_rbound[geom.objid]);
+}
+
 void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_id,
                                        RenderTimings* timings) {
   Stopwatch segmentation_time;
-  // mjr_render's segmentation mode draws flat, unlit, without multisampling,
-  // skybox, shadows or reflections: each pixel is exactly one geom's colour.
-  Draw(view, /*segmentation=*/true, timings);
-  Read(Viewport(view), seg_.data(), nullptr, timings);
   std::fill(stats_.begin(), stats_.end(), PixelStats{});
-  DecodeSegmentation(seg_.data(), view.width, view.height, label_of_color_, object_id, &stats_);
+  cv::Rect rect(0, 0, view.width, view.height);
+  if (object_id == nullptr) {
+    // Labels only need pixels of labelled objects: their rectangle, and the
+    // geoms that can cover part of it (occluders), nothing else.
+    cv::Rect labelled;
+    for (int i = 0; i < scene_ngeom_; ++i) {
+      const int object = object_of_scene_geom_[i];
+      if (object >= 0 && objects_[object].label_id != view.carrier_label_id) {
+        labelled |= GeomBounds(scene_geoms_[i], view);
+      }
+    }
+    rect = labelled;
+    if (rect.empty()) {  // no labelled object can show: nothing to draw
+      timings->segmentation_ms = segmentation_time.ms();
+      return;
+    }
+  }
+  int n = 0;
+  for (int i = 0; i < scene_ngeom_; ++i) {
+    const mjvGeom& geom = scene_geoms_[i];
+    if ((GeomBounds(geom, view) & rect).empty()) continue;
+    mjvGeom& drawn = scn_.geoms[n++];
+    drawn = geom;
+    // A finite plane's own display list is a lit grid of up to 200 x 200
+    // quads (size[2] spacing) for per-vertex lighting; flat ids need none:
+    // dataid -1 draws the same rectangle from MuJoCo's few-quad unit plane.
+    if (geom.type == mjGEOM_PLANE && geom.size[0] > 0 && geom.size[1] > 0) drawn.dataid = -1;
+  }
+  scn_.ngeom = n;
+  // mjr_render's segmentation mode draws flat and unlit, without skybox,
+  // shadows or reflections, here into a single-sample buffer: each pixel is
+  // exactly one geom's colour. Segids are unchanged by the subsetting, so
+  // label_of_color_ still applies.
+  Draw(view, /*segmentation=*/true, timings);
+  // OpenGL rows count from the bottom.
+  const mjrRect gl_rect{rect.x, view.height - rect.y - rect.height, rect.width, rect.height};
+  Read(gl_rect, /*segmentation=*/true, seg_.data(), nullptr, timings);
+  DecodeSegmentation(seg_.data(), rect, label_of_color_, object_id, &stats_);
+  RestoreScene();
   timings->segmentation_ms = segmentation_time.ms();
 }
 

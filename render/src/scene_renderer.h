@@ -100,15 +100,29 @@ class SceneRenderer {
   bool OffscreenGeomsMatter() const;
   // Draws the scene into the off-screen buffer (colour or segmentation pass).
   void Draw(const CameraView& view, bool segmentation, RenderTimings* timings);
-  // Reads back a rectangle (OpenGL convention: rows from the bottom).
-  void Read(const mjrRect& rect, unsigned char* rgb, float* depth, RenderTimings* timings);
+  // Reads back a rectangle (OpenGL convention: rows from the bottom) of the
+  // last colour or segmentation draw.
+  void Read(const mjrRect& rect, bool segmentation, unsigned char* rgb, float* depth,
+            RenderTimings* timings);
+  // The GL resources a pass draws with (see segmentation_con_).
+  mjrContext* Context(bool segmentation) {
+    return segmentation && has_segmentation_con_ ? &segmentation_con_ : &con_;
+  }
   void RenderColor(const CameraView& view, cv::Mat* bgr, cv::Mat* depth_m, RenderTimings* timings);
+  // Fills stats_ and, when object_id is given, the whole image's labels.
+  // Without object_id only the image rectangle labelled objects can cover is
+  // drawn (geoms that cannot reach it left out) and read back. Needs the
+  // scene saved (SaveScene).
   void RenderSegmentation(const CameraView& view, cv::Mat* object_id, RenderTimings* timings);
   // Pixels object `index` covers with every other geom removed from the
-  // scene; the scene must have been saved with SaveScene (labels.cc).
+  // scene; needs the scene saved (labels.cc).
   int CountUnoccluded(const CameraView& view, int index, RenderTimings* timings);
+  // The frame's scene is kept in scene_geoms_ while passes draw subsets.
   void SaveScene();
   void RestoreScene();
+  // Image rectangle a saved scene geom can cover (the whole image for planes,
+  // height fields and non-model geoms, whose bounds are not known here).
+  cv::Rect GeomBounds(const mjvGeom& geom, const CameraView& view) const;
   // Fills truth->labels from the decoded segmentation statistics (labels.cc).
   void MakeLabels(const mjData* d, const CameraView& view, const std::vector<bool>& visible,
                   bool with_unoccluded, GroundTruth* truth, RenderTimings* timings);
@@ -125,6 +139,11 @@ class SceneRenderer {
   mjvOption opt_;
   mjvCamera cam_;
   mjrContext con_;
+  // Segmentation passes draw into a second context without multisampling
+  // when the model asks for MSAA: a multisample buffer only costs them time
+  // (4x clear, resolve on read-back) and a resolve could blend id colours.
+  mjrContext segmentation_con_;
+  bool has_segmentation_con_ = false;
   std::optional<ViewFrustum> frustum_;  // this frame's
   std::vector<mjvGeom> scene_geoms_;    // the full scene, kept during unoccluded passes
   int scene_ngeom_ = 0;
@@ -132,7 +151,6 @@ class SceneRenderer {
   std::vector<unsigned char> rgb_;  // colour read-back, off-screen size
   std::vector<float> depth_;        // depth read-back, off-screen size
   std::vector<unsigned char> seg_;  // segmentation read-back, off-screen size
-  cv::Mat object_id_scratch_;       // decoded segmentation when the caller wants none
 };
 
 }  // namespace uavtb::render::internal

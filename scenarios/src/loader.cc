@@ -72,6 +72,7 @@ constexpr Field<AutopilotOptions> kAutopilotFields[] = {
     {"lookahead_s", &AutopilotOptions::lookahead_s, kPositive},
     {"path_yaw_rate", &AutopilotOptions::path_yaw_rate, kPositive},
     {"path_decel", &AutopilotOptions::path_decel, kPositive},
+    {"turn_radius_m", &AutopilotOptions::turn_radius_m, kNonNegative},
 };
 
 using perception::ColorBlobOptions;

@@ -81,7 +81,8 @@ Status AutopilotOptions::Validate() const {
       {ki_rate_rp, "ki_rate_rp"},
       {kd_rate_rp, "kd_rate_rp"},
       {ki_rate_yaw, "ki_rate_yaw"},
-      {rate_integrator_limit, "rate_integrator_limit"}};
+      {rate_integrator_limit, "rate_integrator_limit"},
+      {turn_radius_m, "turn_radius_m"}};
   for (const auto& [value, name] : non_negative) {
     if (Status s = NonNegative(value, name); !s.ok()) return s;
   }
@@ -181,6 +182,7 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
     path_start_ = ego.p_world;
     yaw_sp_ = YawOf(ego.q_world_body);
     path_start_pending_ = false;
+    if (opt_.turn_radius_m > 0) path_ = FilletCorners(path_start_, path_, opt_.turn_radius_m);
   }
   const int n = static_cast<int>(path_.size());
   auto leg_start = [&](int k) { return k == 0 ? path_start_ : path_[k - 1].p_world; };

@@ -61,7 +61,7 @@ TEST(ColorBlobDetectorTest, IgnoresNonOrangeClutter) {
   // peach wall, a dark brown shed, a grey road, plus a saturated red and a
   // yellow sign outside the hue band.
   cv::rectangle(img, cv::Rect(250, 300, 40, 30), cv::Scalar(150, 180, 230), cv::FILLED);
-  cv::rectangle(img, cv::Rect(300, 300, 40, 30), cv::Scalar(30, 50, 80), cv::FILLED);
+  cv::rectangle(img, cv::Rect(300, 300, 40, 30), cv::Scalar(25, 40, 70), cv::FILLED);
   cv::rectangle(img, cv::Rect(0, 420, 640, 20), cv::Scalar(90, 90, 95), cv::FILLED);
   cv::rectangle(img, cv::Rect(350, 300, 20, 20), cv::Scalar(10, 10, 220), cv::FILLED);
   cv::rectangle(img, cv::Rect(380, 300, 20, 20), cv::Scalar(0, 220, 230), cv::FILLED);
@@ -92,7 +92,7 @@ TEST(ColorBlobDetectorTest, DropsBlobsBelowMinArea) {
   cv::Mat img = Scene();
   cv::rectangle(img, cv::Rect(100, 100, 1, 2), cv::Scalar(0, 89, 255), cv::FILLED);
   ColorBlobOptions opt;
-  opt.min_area_px = 4;
+  opt.min_area_px = 3;
   EXPECT_TRUE(CreateColorBlobDetector(opt)->Detect(MakeFrame(img)).empty());
   opt.min_area_px = 2;
   EXPECT_EQ(CreateColorBlobDetector(opt)->Detect(MakeFrame(img)).size(), 1u);

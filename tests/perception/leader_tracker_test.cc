@@ -180,6 +180,24 @@ TEST(LeaderTrackerTest, StartsFromLargestDetection) {
   EXPECT_NEAR(est.range_m, 20.0 - 0.15, 2.5);
 }
 
+TEST(LeaderTrackerTest, NarrowDetectionStartsNoTrackButUpdatesBearing) {
+  const StaticScene scene;
+  LeaderTracker tracker({});
+  Detection sliver;  // an edge-on leader: 2 px, which would read as ~120 m
+  sliver.box = cv::Rect2d(318.5, 238.5, 2, 1);
+  sliver.area_px = 3;
+  EXPECT_EQ(tracker.Update({sliver}, scene.cam, scene.ego, 0).state, TrackState::kLost);
+
+  Rng rng(5, "test.tracker", "narrow");
+  Tick t = 0;
+  for (int i = 0; i < 30; ++i, t += kFramePeriod) {
+    tracker.Update({scene.Detect(rng)}, scene.cam, scene.ego, t);
+  }
+  const LeaderEstimate est = tracker.Update({sliver}, scene.cam, scene.ego, t);
+  EXPECT_EQ(est.state, TrackState::kTracked);
+  EXPECT_NEAR(est.range_m, 20.0 - 0.15, 1.0);  // range kept, not 120 m
+}
+
 TEST(LeaderTrackerTest, NothingSeenIsLost) {
   const StaticScene scene;
   LeaderTracker tracker({});

@@ -57,7 +57,7 @@ TEST(PixelConvertTest, SegmentationColoursDecodeToLabels) {
   };
   cv::Mat object_id;
   std::vector<PixelStats> stats(8);
-  DecodeSegmentation(rgb.data(), 3, 2, label_of_color, &object_id, &stats);
+  DecodeSegmentation(rgb.data(), cv::Rect(0, 0, 3, 2), label_of_color, &object_id, &stats);
   ASSERT_EQ(object_id.type(), CV_16UC1);
   EXPECT_EQ(object_id.at<std::uint16_t>(0, 0), 3);
   EXPECT_EQ(object_id.at<std::uint16_t>(0, 1), 7);
@@ -72,6 +72,17 @@ TEST(PixelConvertTest, SegmentationColoursDecodeToLabels) {
   EXPECT_EQ(stats[7].v_max, 1);
   EXPECT_EQ(stats[3].count, 1);
   EXPECT_EQ(stats[0].count, 0);
+}
+
+TEST(PixelConvertTest, SegmentationOfARectangleUsesImageCoordinates) {
+  // A 2 x 1 read-back of the rectangle at (10, 20): stats only, no image.
+  const std::vector<std::uint16_t> label_of_color = {0, 5};
+  const std::vector<unsigned char> rgb = {0, 0, 0, 1, 0, 0};
+  std::vector<PixelStats> stats(6);
+  DecodeSegmentation(rgb.data(), cv::Rect(10, 20, 2, 1), label_of_color, nullptr, &stats);
+  EXPECT_EQ(stats[5].count, 1);
+  EXPECT_EQ(stats[5].u_min, 11);
+  EXPECT_EQ(stats[5].v_min, 20);
 }
 
 TEST(PixelConvertTest, CountCoveredPixels) {

@@ -284,6 +284,56 @@ TEST_F(SceneRendererTest, HalfHiddenObjectHasHalfItsPixelsVisible) {
   EXPECT_EQ(seen, (std::set<int>{0, kPlate, kScreen}));
 }
 
+TEST_F(SceneRendererTest, LabelsWithoutSegmentationMatchTheFullImage) {
+  // Labels alone draw and read only the labelled objects' rectangle; the
+  // numbers must be those of the full segmentation.
+  Place("plate", Vec3(6, 0, 0));
+  Place("screen", Vec3(3, 0.5, 0));
+  Place("ball", Vec3(5, -0.6, 0.3));
+  GroundTruth full, labels_only;
+  ASSERT_TRUE(Render(Everything(), &full).ok());
+  RenderRequest request;  // labels and visibility, no segmentation image
+  ASSERT_TRUE(Render(request, &labels_only).ok());
+  EXPECT_TRUE(labels_only.object_id.empty());
+  ASSERT_EQ(full.labels.size(), labels_only.labels.size());
+  for (size_t i = 0; i < full.labels.size(); ++i) {
+    const ObjectLabel& a = full.labels[i];
+    const ObjectLabel& b = labels_only.labels[i];
+    EXPECT_EQ(a.label_id, b.label_id);
+    EXPECT_EQ(a.visible_px, b.visible_px) << a.name;
+    EXPECT_EQ(a.box, b.box) << a.name;
+    EXPECT_EQ(a.unoccluded_px, b.unoccluded_px) << a.name;
+  }
+  EXPECT_GT(Find(labels_only, kBall)->visible_px, 0);
+}
+
+TEST_F(SceneRendererTest, GroundPlaneOccludesWhatIsBelowIt) {
+  // Camera tilted down at a plate sunk halfway into the ground (z = -3): the
+  // ground hides the lower half in both segmentation paths.
+  SetRig(Vec3::Zero(), Quat::Identity(), Vec3(0, -25, 0));
+  Place("plate", Vec3(6, 0, -3));
+  GroundTruth full, labels_only;
+  ASSERT_TRUE(Render(Everything(), &full).ok());
+  ASSERT_TRUE(Render(RenderRequest{}, &labels_only).ok());
+  const ObjectLabel* a = Find(full, kPlate);
+  const ObjectLabel* b = Find(labels_only, kPlate);
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  EXPECT_GT(a->visible_fraction, 0.4);
+  EXPECT_LT(a->visible_fraction, 0.6);
+  EXPECT_EQ(a->visible_px, b->visible_px);
+  EXPECT_EQ(a->box, b->box);
+}
+
+TEST_F(SceneRendererTest, NoLabelledObjectInViewSkipsTheSegmentationDraw) {
+  GroundTruth truth;
+  ASSERT_TRUE(Render(RenderRequest{}, &truth).ok());
+  EXPECT_EQ(truth.labels.size(), 3u);
+  for (const ObjectLabel& label : truth.labels) EXPECT_FALSE(label.in_view);
+  EXPECT_EQ(timings_.drawn_geoms, 1);  // the ground
+  EXPECT_EQ(timings_.draw_calls, 1);   // the colour pass only
+}
+
 TEST_F(SceneRendererTest, HiddenObjectsVanishFromEveryOutput) {
   Place("plate", Vec3(6, 0, 0));
   Place("screen", Vec3(3, 0.5, 0));
@@ -347,6 +397,7 @@ TEST_F(SceneRendererTest, LabelsCoverEveryObjectButTheCarrier) {
   // Only the ball needed an unoccluded pass; the parked objects and the rig's
   // hull (behind the camera) were culled: ground and ball were drawn.
   EXPECT_EQ(timings_.unoccluded_passes, 1);
+  EXPECT_EQ(timings_.draw_calls, 3);  // colour, segmentation, the ball alone
   EXPECT_EQ(timings_.drawn_geoms, 2);
   EXPECT_NEAR(Find(truth, kBall)->visible_fraction, 1.0, 1e-9);
 }

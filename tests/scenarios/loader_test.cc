@@ -265,7 +265,7 @@ TEST(KnownMetricsTest, ListsTheDocumentedMetricsOnce) {
 // count here.
 TEST(OptionTablesTest, CoverEveryOptionsField) {
   constexpr const char* kHint = ": add the new field to loader.cc's table and docs/scenarios.md";
-  EXPECT_EQ(sizeof(sim::AutopilotOptions), 28 * sizeof(double)) << "AutopilotOptions" << kHint;
+  EXPECT_EQ(sizeof(sim::AutopilotOptions), 29 * sizeof(double)) << "AutopilotOptions" << kHint;
   EXPECT_EQ(sizeof(perception::ColorBlobOptions), 9 * sizeof(int) + 4 + sizeof(double))
       << "ColorBlobOptions" << kHint;
   EXPECT_EQ(sizeof(perception::LeaderTrackerOptions), 11 * sizeof(double))

@@ -41,7 +41,9 @@ TEST(DelayLineTest, ValueVisibleExactlyAfterLatencyAndHeld) {
     if (s.Due(cam, t)) line.Push(t + latency, frame++);
     const int* v = line.Latest(t);
     if (v && (seen.empty() || seen.back().second != *v)) seen.emplace_back(t, *v);
-    if (t < latency) EXPECT_EQ(v, nullptr);
+    if (t < latency) {
+      EXPECT_EQ(v, nullptr);
+    }
   }
   ASSERT_EQ(seen.size(), 5u);
   for (size_t i = 0; i < seen.size(); ++i) {

@@ -27,7 +27,7 @@ namespace uavtb::perception::detail {
 // 20 m), together ~1 px of a 12 px leader. The column profile of an ellipse
 // (or disc) relative to its peak, sqrt(1 - (x/A)^2), does not depend on its
 // height, so a relative level cuts each tip by the same fraction of the
-// semi-axis A, 1 - sqrt(1 - level^2) (2 % at level 0.2), at any range and on
+// semi-axis A, 1 - sqrt(1 - level^2) (2 % at level 0.21), at any range and on
 // any locally uniform background.
 //
 // nullopt when the ring leaves the frame or the target does not stand out

@@ -25,7 +25,7 @@ struct LeaderTracker::Measurement {
   Mat3 cov_world;  // its covariance
   Vec3 p_cam;      // the same point in the camera frame
   const Detection* detection;
-  bool bearing_only;  // box touched the image border: width unusable
+  bool bearing_only;  // cut by the image border or too narrow: width unusable
 };
 
 namespace {
@@ -108,10 +108,10 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
     const Vec3 ray_cam = camera.Ray(uv);
     if (ray_cam.z() <= 0) return std::nullopt;
     const Vec3 ray_world = pose.R_world_cam * ray_cam;
-    const bool bearing_only = TouchesBorder(d.box, camera);
     const double width_px = d.box.width + opt_.width_correction_px;
+    const bool bearing_only = TouchesBorder(d.box, camera) || width_px < opt_.min_width_px;
     double depth_m = 0, depth_sigma_m = 0;
-    if (bearing_only || width_px < 0.5) {
+    if (bearing_only) {
       if (!predicted_depth) return std::nullopt;
       depth_m = *predicted_depth;
       depth_sigma_m = depth_m;  // range carries no information
@@ -199,8 +199,13 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
     heading_valid_ = false;
   }
   if (est.state != TrackState::kLost) {
+    // Heading from the velocity only once the velocity is known well enough
+    // for its direction to mean something: a fresh track (velocity prior of
+    // several m/s spread) of a leader pulling away would otherwise read its
+    // heading from noise, as likely backwards as forwards.
     const double speed_xy = x_.segment<2>(3).norm();
-    if (speed_xy >= opt_.min_heading_speed && speed_xy > 0) {
+    const double speed_sigma = std::sqrt(0.5 * (P_(3, 3) + P_(4, 4)));
+    if (speed_xy >= opt_.min_heading_speed && speed_xy >= 2.0 * speed_sigma) {
       heading_ = std::atan2(x_(4), x_(3));
       heading_valid_ = true;
     }
@@ -229,6 +234,10 @@ Status LeaderTrackerOptions::Validate() const {
   if (!(min_heading_speed >= 0)) {
     return Status::Error("leader_tracker: min_heading_speed must be >= 0, got " +
                          std::to_string(min_heading_speed));
+  }
+  if (!(min_width_px >= 0.5)) {
+    return Status::Error("leader_tracker: min_width_px must be >= 0.5, got " +
+                         std::to_string(min_width_px));
   }
   if (!(std::abs(width_correction_px) <= 2.0)) {
     return Status::Error("leader_tracker: width_correction_px must be within [-2, 2] px, got " +

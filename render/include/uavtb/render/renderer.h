@@ -38,6 +38,7 @@ struct RenderTimings {         // milliseconds of the last Render call
   // Totals over every pass above, to see where the time goes.
   double gl_draw_ms = 0;      // mjr_render + glFinish (llvmpipe rasterises here)
   double gl_read_ms = 0;      // mjr_readPixels (multisample resolve + copy to memory)
+  int draw_calls = 0;         // mjr_render calls, every pass
   int unoccluded_passes = 0;  // extra segmentation renders for ObjectLabel::unoccluded_px
   int drawn_geoms = 0;        // geoms in the scene after hiding and frustum culling
 };

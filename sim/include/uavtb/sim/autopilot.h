@@ -54,6 +54,9 @@ struct AutopilotOptions {
   double lookahead_s = 1.0;    // carrot distance = cruise speed * lookahead_s
   double path_yaw_rate = 0.8;  // rad/s, heading change rate along the path
   double path_decel = 2.0;     // m/s^2, braking for the last waypoint
+  // Corners of a path are replaced by circular arcs of this radius (a
+  // coordinated turn, as a fixed-rate turn of a real leader); 0 keeps them sharp.
+  double turn_radius_m = 0.0;
 
   Status Validate() const;
 };
@@ -120,6 +123,13 @@ class Autopilot {
   Vec3 w_dot_filtered_ = Vec3::Zero();
   Vec3 v_dot_filtered_ = Vec3::Zero();
 };
+
+// Replaces each corner of the polyline start -> path[0] -> path[1] ... by a
+// circular arc of `radius_m` in the horizontal plane (altitude interpolated),
+// sampled every `max_step_deg`; the radius shrinks where a leg is too short to
+// hold both tangent points. Arc points take the speed of the corner waypoint.
+std::vector<Waypoint> FilletCorners(const Vec3& start, const std::vector<Waypoint>& path,
+                                    double radius_m, double max_step_deg = 5.0);
 
 // Mixer: body torques (N m) and collective thrust (N) -> rotor thrusts,
 // clamped to [0, thrust_max]. Priority when the rotors saturate: roll/pitch

@@ -35,6 +35,10 @@ struct LeaderTrackerOptions {
   // default HSV box), so the box is slightly narrower than the silhouette;
   // measured on area-sampled synthetic renders (tests/perception).
   double width_correction_px = 0.0;
+  // Narrower detections carry no usable range (a leader hovering level shows
+  // its 8 mm rotor discs edge-on: a few pixels, ranges of 100+ m): bearing-only
+  // updates while tracked, never used to start a track.
+  double min_width_px = 3.0;
   double bearing_sigma_px = 1.0;  // measurement noise, pixels
   double size_sigma_px = 1.0;     // width noise, pixels
   double accel_sigma = 3.0;       // process noise, m/s^2 (white acceleration)
