@@ -70,7 +70,9 @@
     <light name="sun" directional="true" pos="0 0 200" dir="-0.35 -0.25 -0.9"
            diffuse="0.75 0.74 0.72" specular="0.2 0.2 0.2" castshadow="false"/>
     <!-- Beyond the structures, out to the far plane, so the horizon is ground and fog. -->
-    <geom name="ground" type="plane" size="1500 1500 1" material="ground"/>
+    <!-- Grid spacing 100 m: MuJoCo draws a plane as a grid of lit quads; under a
+         directional sun a coarse grid looks the same and renders several times faster. -->
+    <geom name="ground" type="plane" size="1500 1500 100" material="ground"/>
 
     <!-- Fields and roads: slabs 10-15 cm high, enough that they do not z-fight
          with the plane (or each other) at a few hundred metres. -->

@@ -76,14 +76,20 @@ VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
 // Heading rate of the leader from successive estimates, low-passed with time
 // constant heading_rate_tau_s (the heading itself comes from the tracker's
 // filtered velocity, so its differences are already smooth).
+// A difference above max_heading_rate is a jump of the estimate (a held
+// heading starting to follow the velocity), not a turn, and is skipped; below
+// heading_rate_min_speed the heading is too uncertain to differentiate.
 void UpdateHeadingRate(const FormationOptions& o, const perception::LeaderEstimate& leader,
                        FormationState& st) {
   if (leader.stamp == st.prev_leader_stamp) return;
   const double dt_s = ToSeconds(leader.stamp - st.prev_leader_stamp);
-  if (st.prev_leader_stamp >= 0 && dt_s > 0 && dt_s <= o.max_extrapolation_s) {
+  const bool fast = leader.v_world.head<2>().norm() >= o.heading_rate_min_speed;
+  if (st.prev_leader_stamp >= 0 && dt_s > 0 && dt_s <= o.max_extrapolation_s && fast) {
     const double raw = WrapAngle(leader.heading_rad - st.prev_leader_heading) / dt_s;
-    const double gain = 1.0 - std::exp(-dt_s / std::max(o.heading_rate_tau_s, 1e-6));
-    st.leader_heading_rate += gain * (raw - st.leader_heading_rate);
+    if (std::abs(raw) <= o.max_heading_rate) {
+      const double gain = 1.0 - std::exp(-dt_s / std::max(o.heading_rate_tau_s, 1e-6));
+      st.leader_heading_rate += gain * (raw - st.leader_heading_rate);
+    }
   } else {
     st.leader_heading_rate = 0;
   }
@@ -178,7 +184,9 @@ Status FormationOptions::Validate() const {
                                     {"lost_hold_s", lost_hold_s},
                                     {"max_extrapolation_s", max_extrapolation_s},
                                     {"heading_rate_ff", heading_rate_ff},
-                                    {"heading_rate_tau_s", heading_rate_tau_s}}) {
+                                    {"heading_rate_tau_s", heading_rate_tau_s},
+                                    {"max_heading_rate", max_heading_rate},
+                                    {"heading_rate_min_speed", heading_rate_min_speed}}) {
     if (Status s = NonNegative(name, value); !s.ok()) return s;
   }
   if (!(max_speed > 0)) {

@@ -67,9 +67,12 @@ void SceneRenderer::MakeLabels(const mjData* d, const CameraView& view,
     }
 
     // One extra render per candidate: objects with a visible pixel, or whose
-    // origin projects into the image (fully occluded but in front of the
-    // camera). Others cannot cover pixels that matter to a visible fraction;
-    // hidden objects are not rendered at all and count 0.
+    // origin projects into the image (in front of the camera, perhaps fully
+    // occluded). The others have no visible pixel, so their visible fraction
+    // is 0 whatever they would cover; skipping them keeps the passes to the
+    // objects that matter, at the price of unoccluded_px = 0 for a fully
+    // occluded object whose origin is outside the image. Hidden objects are
+    // not rendered at all and count 0.
     const std::optional<Vec2> uv_origin = camera.Project(label.p_cam_obj);
     const bool candidate = with_unoccluded && visible[i] &&
                            (label.in_view || (uv_origin && camera.InImage(*uv_origin)));

@@ -2,14 +2,19 @@
 // raw (const mjModel*, mjData*) pair, a camera id and an object table, so it
 // is testable with tiny MJCF models and no sim::World.
 //
-// Per frame: one mjv_updateScene; objects marked invisible are removed from
-// the scene (so they vanish from colour, depth and segmentation alike), and so
-// are geoms outside the view frustum (MuJoCo draws every geom; llvmpipe pays
-// per draw call); one
-// colour pass (depth read back with it); one segmentation pass, reusing the
-// same scene with the segmentation flags toggled; and for unoccluded pixel
-// counts one segmentation pass per candidate object with every other geom
-// removed. Read-back buffers are allocated once, at the off-screen size.
+// Per frame:
+//  - one mjv_updateScene; hidden objects are removed from the scene (so they
+//    vanish from colour, depth and segmentation alike), and so are geoms
+//    outside the view frustum (MuJoCo draws every geom it is given, and
+//    llvmpipe pays for each);
+//  - one colour pass, depth read back with it;
+//  - one segmentation pass on the same scene with the segmentation flags set,
+//    in a single-sample context; for labels alone it draws only the geoms
+//    that can reach the labelled objects' image rectangle and reads back that
+//    rectangle only;
+//  - for unoccluded counts, one segmentation pass per candidate object with
+//    every other geom removed, reading back the object's rectangle.
+// Read-back buffers are allocated once, at the off-screen size.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -145,7 +150,7 @@ class SceneRenderer {
   mjrContext segmentation_con_;
   bool has_segmentation_con_ = false;
   std::optional<ViewFrustum> frustum_;  // this frame's
-  std::vector<mjvGeom> scene_geoms_;    // the full scene, kept during unoccluded passes
+  std::vector<mjvGeom> scene_geoms_;    // the frame's scene, kept while passes draw subsets
   int scene_ngeom_ = 0;
 
   std::vector<unsigned char> rgb_;  // colour read-back, off-screen size

@@ -106,6 +106,24 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
   EXPECT_NEAR((cmd.v_world - in.leader.v_world).norm(), 0.0, 1e-9);
 }
 
+TEST(FormationControllerTest, HeadingJumpOrSlowLeaderIsNotATurn) {
+  FormationOptions opt;
+  FormationState state;
+  FormationInput in = InFormation();
+  ComputeFormation(opt, in, state, kDt);
+  // The held heading snaps to the velocity direction: 90 deg in one frame.
+  in.now = in.leader.stamp = in.now + 66'000;
+  in.leader.heading_rad += kPi / 2;
+  ComputeFormation(opt, in, state, kDt);
+  EXPECT_EQ(state.leader_heading_rate, 0.0);
+  // A slow leader's heading is not differentiated at all.
+  in.leader.v_world = Vec3(0, 1, 0);
+  in.now = in.leader.stamp = in.now + 66'000;
+  in.leader.heading_rad += 0.02;
+  ComputeFormation(opt, in, state, kDt);
+  EXPECT_EQ(state.leader_heading_rate, 0.0);
+}
+
 TEST(FormationControllerTest, SaturatesHorizontalSpeedAndClimb) {
   FormationOptions opt;
   FormationState state;

@@ -39,53 +39,80 @@ Vec3 CameraCentre(const render::CameraModel& cam, const VehicleState& ego) {
   return ego.p_world + ego.q_world_body * cam.p_body_cam();
 }
 
-// Runs the tracker over the flight with dithered, quantised detections.
-TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
+struct FlightStats {
+  ErrorStats straight, all;  // position errors after 3 s: before the turn, whole run
+  double max_heading_err_deg = 0, max_speed_err = 0, rms_speed_err = 0;  // 3 s after the turn
+};
+
+// Runs the tracker over the synthetic flight with dithered, quantised
+// detections of the projected rotor discs.
+FlightStats RunFlight(const LeaderTrackerOptions& options) {
   const Flight flight;
   const render::CameraModel cam = FollowerCamera();
-  LeaderTracker tracker({});
+  LeaderTracker tracker(options);
   Rng rng(7, "test.tracker", "flight");
-  ErrorStats straight, all;
-  double max_heading_err_deg = 0, max_speed_err = 0, sum_sq_speed_err = 0;
+  FlightStats st;
+  double sum_sq_speed_err = 0;
   int n_after_turn = 0;
   for (Tick t = 0; t <= FromSeconds(20.0); t += kFramePeriod) {
     const double t_s = ToSeconds(t);
     const testing::LeaderTruth truth = flight.Leader(t_s);
     const VehicleState ego = flight.Follower(t_s);
     const std::optional<Vec4> ext = testing::ProjectedExtent(truth, cam, ego);
-    ASSERT_TRUE(ext.has_value());
+    EXPECT_TRUE(ext.has_value());
+    if (!ext) break;
     const LeaderEstimate est =
         tracker.Update({testing::QuantisedDetection(*ext, rng)}, cam, ego, t);
-    ASSERT_EQ(est.state, TrackState::kTracked) << "t=" << t_s;
+    EXPECT_EQ(est.state, TrackState::kTracked) << "t=" << t_s;
     if (t_s < 3.0) continue;
     const Vec3 p_world_cam = CameraCentre(cam, ego);
-    all.Add(est.p_world, truth.p_world, p_world_cam);
-    if (t_s < testing::FlightOptions{}.turn_start_s)
-      straight.Add(est.p_world, truth.p_world, p_world_cam);
+    st.all.Add(est.p_world, truth.p_world, p_world_cam);
+    if (t_s < testing::FlightOptions{}.turn_start_s) {
+      st.straight.Add(est.p_world, truth.p_world, p_world_cam);
+    }
     if (t_s > flight.turn_end_s() + 3.0) {
-      max_heading_err_deg = std::max(
-          max_heading_err_deg, std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
+      st.max_heading_err_deg =
+          std::max(st.max_heading_err_deg,
+                   std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
       const double speed_err = (est.v_world - truth.v_world).norm();
-      max_speed_err = std::max(max_speed_err, speed_err);
+      st.max_speed_err = std::max(st.max_speed_err, speed_err);
       sum_sq_speed_err += speed_err * speed_err;
       ++n_after_turn;
     }
   }
+  st.rms_speed_err = std::sqrt(sum_sq_speed_err / std::max(n_after_turn, 1));
   std::printf("straight: lateral rms %.3f max %.3f m, range rms %.3f max %.3f m\n",
-              straight.rms_lateral(), straight.max_lateral_m, straight.rms_range(),
-              straight.max_range_m);
+              st.straight.rms_lateral(), st.straight.max_lateral_m, st.straight.rms_range(),
+              st.straight.max_range_m);
   std::printf("whole run: lateral rms %.3f max %.3f m, range rms %.3f max %.3f m\n",
-              all.rms_lateral(), all.max_lateral_m, all.rms_range(), all.max_range_m);
-  const double rms_speed_err = std::sqrt(sum_sq_speed_err / n_after_turn);
+              st.all.rms_lateral(), st.all.max_lateral_m, st.all.rms_range(),
+              st.all.max_range_m);
   std::printf("after the turn: heading max %.2f deg, velocity rms %.3f max %.3f m/s\n",
-              max_heading_err_deg, rms_speed_err, max_speed_err);
-  EXPECT_LT(straight.max_lateral_m, 0.5);
-  EXPECT_LT(straight.max_range_m, 1.5);
-  EXPECT_LT(all.max_lateral_m, 0.5);
-  EXPECT_LT(all.max_range_m, 1.5);
-  EXPECT_LT(max_heading_err_deg, 3.0);
-  EXPECT_LT(rms_speed_err, 0.35);
-  EXPECT_LT(max_speed_err, 1.0);
+              st.max_heading_err_deg, st.rms_speed_err, st.max_speed_err);
+  return st;
+}
+
+TEST(LeaderTrackerTest, ConvergesOnProjectedLeaderThroughATurn) {
+  const FlightStats st = RunFlight({});
+  EXPECT_LT(st.straight.max_lateral_m, 0.5);
+  EXPECT_LT(st.straight.max_range_m, 1.5);
+  EXPECT_LT(st.all.max_lateral_m, 0.5);
+  // Through the turn the lagging follower sees the leader at up to ~17°
+  // aspect, ~10 % wider than from behind, which the constant span reads as
+  // closer.
+  EXPECT_LT(st.all.max_range_m, 3.5);
+  EXPECT_LT(st.max_heading_err_deg, 3.0);
+  EXPECT_LT(st.rms_speed_err, 0.35);
+  EXPECT_LT(st.max_speed_err, 1.0);
+}
+
+TEST(LeaderTrackerTest, AspectModelKeepsRangeThroughTheTurn) {
+  LeaderTrackerOptions opt;
+  opt.quad_x_aspect = true;
+  const FlightStats st = RunFlight(opt);
+  EXPECT_LT(st.all.max_lateral_m, 0.5);
+  EXPECT_LT(st.all.max_range_m, 1.5);
+  EXPECT_LT(st.max_heading_err_deg, 3.0);
 }
 
 // A hovering follower looking at a hovering leader 20 m ahead.
@@ -218,6 +245,7 @@ TEST(LeaderTrackerTest, ValidateNamesTheBadKey) {
   o.gate_sigma = 0;
   EXPECT_NE(o.Validate().message().find("gate_sigma"), std::string::npos);
   o = {};
+  o.quad_x_aspect = true;
   o.leader_rotor_radius_m = 0.3;
   EXPECT_NE(o.Validate().message().find("leader_rotor_radius_m"), std::string::npos);
   o.quad_x_aspect = false;

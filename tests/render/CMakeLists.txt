@@ -3,7 +3,7 @@
 # World. The private headers under render/src are included on purpose:
 # SceneRenderer is the layer most tests exercise.
 uavtb_add_test(render_test
-  SOURCES camera_model_test.cc pixel_convert_test.cc scene_renderer_test.cc
+  SOURCES camera_model_test.cc pixel_convert_test.cc scene_renderer_test.cc scene_labels_test.cc
           view_frustum_test.cc renderer_test.cc
   LIBS uavtb_render mujoco::mujoco opencv_core
   LABELS unit)

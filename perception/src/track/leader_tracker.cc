@@ -205,7 +205,7 @@ LeaderEstimate LeaderTracker::Update(const Detections& detections,
     // heading from noise, as likely backwards as forwards.
     const double speed_xy = x_.segment<2>(3).norm();
     const double speed_sigma = std::sqrt(0.5 * (P_(3, 3) + P_(4, 4)));
-    if (speed_xy >= opt_.min_heading_speed && speed_xy >= 2.0 * speed_sigma) {
+    if (speed_xy >= opt_.min_heading_speed && speed_xy >= 3.0 * speed_sigma) {
       heading_ = std::atan2(x_(4), x_(3));
       heading_valid_ = true;
     }

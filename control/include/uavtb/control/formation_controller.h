@@ -47,6 +47,11 @@ struct FormationOptions {
   // constant of the heading-rate filter.
   double heading_rate_ff = 1.0;
   double heading_rate_tau_s = 0.3;
+  // Heading differences faster than this (rad/s) are estimate jumps, not
+  // turns, and are skipped; below heading_rate_min_speed (m/s) of leader
+  // speed the rate is taken as zero.
+  double max_heading_rate = 1.0;
+  double heading_rate_min_speed = 3.0;
   Status Validate() const;
 };
 

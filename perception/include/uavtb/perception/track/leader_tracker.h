@@ -25,15 +25,16 @@ struct LeaderTrackerOptions {
   // When true the span follows the aspect angle alpha (leader heading minus
   // line-of-sight azimuth) of an X quadrotor, 2·a·max(|sin b|, |cos b|) + 2·r
   // with b = 45° - alpha and a derived from leader_span_m; it grows by ~23 %
-  // at 45° aspect, which is what a leader turning ahead of the follower shows.
-  // False: constant leader_span_m.
-  bool quad_x_aspect = true;
+  // at 45° aspect. Off by default: in the rendered leader_follower scenario
+  // the leader banks in the turn (narrowing it about as much as the aspect
+  // widens it) while the velocity heading lags, and the model made the range
+  // worse there (formation RMS 2.04 m with it, 1.37 m without).
+  bool quad_x_aspect = false;
   double leader_rotor_radius_m = 0.127;
-  // Added to the detection's box width before range-from-size. The colour
-  // threshold keeps anti-aliased edge pixels only above a coverage that
-  // depends on the background (about 0.5-0.65 for grey/blue sky with the
-  // default HSV box), so the box is slightly narrower than the silhouette;
-  // measured on area-sampled synthetic renders (tests/perception).
+  // Added to the detection's box width before range-from-size. With the
+  // detector's sub-pixel edges the width is unbiased to within ~3 % on
+  // synthetic and rendered leaders at 10-30 m (tests/perception), so 0; a
+  // calibration knob for other detectors or liveries.
   double width_correction_px = 0.0;
   // Narrower detections carry no usable range (a leader hovering level shows
   // its 8 mm rotor discs edge-on: a few pixels, ranges of 100+ m): bearing-only
@@ -47,7 +48,11 @@ struct LeaderTrackerOptions {
   double init_speed_sigma = 5.0;
   double coast_s = 1.0;            // coasting before the track is declared lost
   double gate_sigma = 5.0;         // Mahalanobis gate for associating detections
-  double min_heading_speed = 1.0;  // below this the heading estimate is held
+  // Below this horizontal speed, or below three times the velocity's standard
+  // deviation, the heading estimate is held. 2.5 m/s: a stopping leader's
+  // velocity estimate (range noise ~0.2 m/s rms along the line of sight) would
+  // otherwise swing the heading, and the formation offset with it, around.
+  double min_heading_speed = 2.5;
   Status Validate() const;
 };
 
