@@ -52,11 +52,19 @@ std::vector<std::string> Columns(const Scenario& s) {
   return c;
 }
 
+// The leader's heading frame: the direction of its horizontal velocity (its
+// course, which is what a formation keys on and what the follower can
+// observe), or its yaw when it is nearly hovering.
+double TrueLeaderHeading(const VehicleState& leader) {
+  constexpr double kMinCourseSpeed = 1.0;  // m/s
+  const Vec2 v = leader.v_world.head<2>();
+  return v.norm() >= kMinCourseSpeed ? std::atan2(v.y(), v.x()) : YawOf(leader.q_world_body);
+}
+
 // True formation error of one follower: ground truth, metrics only.
 Vec3 TrueFormationError(const sim::World& w, const ControllerStage& c) {
-  const Vec3 p_leader = w.EgoState(c.leader_vehicle).p_world;
-  const double yaw_leader = YawOf(w.EgoState(c.leader_vehicle).q_world_body);
-  const Vec3 p_des = p_leader + RotZ(yaw_leader) * c.config->formation.offset_leader_frame;
+  const VehicleState leader = w.EgoState(c.leader_vehicle);
+  const Vec3 p_des = leader.p_world + RotZ(TrueLeaderHeading(leader)) * c.config->formation.offset_leader_frame;
   return w.EgoState(c.vehicle).p_world - p_des;
 }
 
@@ -214,7 +222,7 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         row.insert(row.end(),
                    {rel_true.x(), rel_true.y(), rel_true.z(), rel_est.x(), rel_est.y(), rel_est.z(),
                     e.p_world.x(), e.p_world.y(), e.p_world.z(), TrackCode(e.state), rel_true.norm(),
-                    ctl.has_estimate ? e.range_m : 0.0, YawOf(l.q_world_body), e.heading_rad, err.norm(),
+                    ctl.has_estimate ? e.range_m : 0.0, TrueLeaderHeading(l), e.heading_rad, err.norm(),
                     err.x(), err.y(), err.z(), c.v_world.x(), c.v_world.y(), c.v_world.z(), c.yaw_rad,
                     static_cast<double>(c.mode)});
       }

@@ -182,7 +182,14 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
     path_start_ = ego.p_world;
     yaw_sp_ = YawOf(ego.q_world_body);
     path_start_pending_ = false;
-    if (opt_.turn_radius_m > 0) path_ = FilletCorners(path_start_, path_, opt_.turn_radius_m);
+    if (opt_.turn_radius_m > 0) {
+      // A path that starts in flight begins with a turn onto its first leg.
+      std::vector<Waypoint> entry = EntryTurn(ego.p_world, ego.v_world, path_.front(), opt_.turn_radius_m);
+      const Vec3 corner_start = entry.empty() ? path_start_ : entry.back().p_world;
+      std::vector<Waypoint> rest = FilletCorners(corner_start, path_, opt_.turn_radius_m);
+      entry.insert(entry.end(), rest.begin(), rest.end());
+      path_ = std::move(entry);
+    }
   }
   const int n = static_cast<int>(path_.size());
   auto leg_start = [&](int k) { return k == 0 ? path_start_ : path_[k - 1].p_world; };

@@ -53,4 +53,32 @@ std::vector<Waypoint> FilletCorners(const Vec3& start, const std::vector<Waypoin
   return out;
 }
 
+
+std::vector<Waypoint> EntryTurn(const Vec3& p_world, const Vec3& v_world, const Waypoint& target,
+                                double radius_m, double max_step_deg) {
+  std::vector<Waypoint> out;
+  const Vec2 v = v_world.head<2>();
+  if (radius_m <= 0 || v.norm() < 1.0) return out;
+  const double heading0 = std::atan2(v.y(), v.x());
+  const Vec2 p = p_world.head<2>(), goal = target.p_world.head<2>();
+  const Vec2 to_goal = goal - p;
+  const double bearing = std::atan2(to_goal.y(), to_goal.x());
+  const double turn_dir = WrapAngle(bearing - heading0) >= 0 ? 1.0 : -1.0;
+  const double step = DegToRad(max_step_deg);
+  if (std::abs(WrapAngle(bearing - heading0)) <= step) return out;
+  const Vec2 left(-std::sin(heading0), std::cos(heading0));
+  const Vec2 centre = p + turn_dir * radius_m * left;
+  if ((goal - centre).norm() <= radius_m) return out;  // the target is inside the turn circle
+  // Walk along the circle until the course from the arc point aims at the
+  // target (within one step), i.e. the tangent point of the straight leg.
+  for (double phi = step; phi < 2 * kPi; phi += step) {
+    const Vec2 q = centre + Eigen::Rotation2Dd(turn_dir * phi) * (p - centre);
+    const double heading = heading0 + turn_dir * phi;
+    const Vec2 d = goal - q;
+    out.push_back({Vec3(q.x(), q.y(), p_world.z()), target.speed_mps});
+    if (std::abs(WrapAngle(std::atan2(d.y(), d.x()) - heading)) <= step) break;
+  }
+  return out;
+}
+
 }  // namespace uavtb::sim

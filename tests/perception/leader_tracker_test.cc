@@ -71,9 +71,8 @@ FlightStats RunFlight(const LeaderTrackerOptions& options) {
       st.straight.Add(est.p_world, truth.p_world, p_world_cam);
     }
     if (t_s > flight.turn_end_s() + 3.0) {
-      st.max_heading_err_deg =
-          std::max(st.max_heading_err_deg,
-                   std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
+      st.max_heading_err_deg = std::max(
+          st.max_heading_err_deg, std::abs(RadToDeg(WrapAngle(est.heading_rad - truth.yaw_rad))));
       const double speed_err = (est.v_world - truth.v_world).norm();
       st.max_speed_err = std::max(st.max_speed_err, speed_err);
       sum_sq_speed_err += speed_err * speed_err;
@@ -85,8 +84,7 @@ FlightStats RunFlight(const LeaderTrackerOptions& options) {
               st.straight.rms_lateral(), st.straight.max_lateral_m, st.straight.rms_range(),
               st.straight.max_range_m);
   std::printf("whole run: lateral rms %.3f max %.3f m, range rms %.3f max %.3f m\n",
-              st.all.rms_lateral(), st.all.max_lateral_m, st.all.rms_range(),
-              st.all.max_range_m);
+              st.all.rms_lateral(), st.all.max_lateral_m, st.all.rms_range(), st.all.max_range_m);
   std::printf("after the turn: heading max %.2f deg, velocity rms %.3f max %.3f m/s\n",
               st.max_heading_err_deg, st.rms_speed_err, st.max_speed_err);
   return st;

@@ -53,3 +53,32 @@ TEST(PathFilletTest, StraightPathsAndZeroRadiusAreUnchanged) {
 
 }  // namespace
 }  // namespace uavtb::sim
+
+namespace uavtb::sim {
+namespace {
+
+TEST(EntryTurnTest, TurnsOntoACourseTowardTheTargetAtTheRadius) {
+  // Flying east at 8 m/s, new target 60 degrees to the left, 200 m away.
+  const Vec3 p(0, 0, 30), v(8, 0, 0);
+  const Waypoint target{Vec3(100, 173.2, 30), 8};
+  const auto arc = EntryTurn(p, v, target, 40.0);
+  ASSERT_GE(arc.size(), 10u);
+  for (const auto& w : arc) {
+    EXPECT_NEAR((w.p_world.head<2>() - Vec2(0, 40)).norm(), 40.0, 1e-9);  // centre on the left
+    EXPECT_EQ(w.p_world.z(), 30);
+  }
+  // The last arc point heads at the target within the 5 degree sampling step.
+  const Vec3& q = arc.back().p_world;
+  const Vec2 tangent = Eigen::Rotation2Dd(kPi / 2) * (q.head<2>() - Vec2(0, 40)).normalized();
+  const Vec2 to_target = (target.p_world - q).head<2>().normalized();
+  EXPECT_GT(tangent.dot(to_target), std::cos(DegToRad(5.0)));
+}
+
+TEST(EntryTurnTest, NothingWhenSlowOrAlreadyOnCourse) {
+  const Waypoint ahead{Vec3(100, 0, 30), 8};
+  EXPECT_TRUE(EntryTurn(Vec3(0, 0, 30), Vec3(0.5, 0, 0), ahead, 40.0).empty());
+  EXPECT_TRUE(EntryTurn(Vec3(0, 0, 30), Vec3(8, 0, 0), ahead, 40.0).empty());
+}
+
+}  // namespace
+}  // namespace uavtb::sim

@@ -1,5 +1,6 @@
 // Colour-blob detector: HSV box threshold -> optional closing -> connected
-// components -> single-linkage merge of nearby components -> area filter.
+// components -> single-linkage merge of nearby components -> area filter ->
+// sub-pixel horizontal edges (detect/subpixel_extent.h).
 //
 // Only the bounding rectangle of the thresholded pixels goes through the
 // closing and the labelling, so a frame with no target colour (sky, ground,

@@ -16,10 +16,11 @@ namespace uavtb::perception::detail {
 // |fg - bg|^2 (linear unmixing). bg is the median colour of a ring two pixels
 // outside the box (pixels not in `mask`), fg the mean of the thresholded
 // pixels farthest from bg. Only pixels touching `support` (the closed mask)
-// count, and coverage below a small floor is dropped (background texture). Summing a down each
-// column gives the column profile (the target's chord length in that column, in pixels); each edge
-// is where the profile first rises to `level` times its maximum over the quarter of the box next to
-// that edge, interpolated linearly between column centres.
+// count, and coverage below a small floor is dropped (background texture).
+// Summing a down each column gives the column profile (the target's chord
+// length in that column, in pixels); each edge is where the profile first
+// rises to `level` times its maximum over the fifth of the box next to that
+// edge, interpolated linearly between column centres.
 //
 // Why not a threshold: an HSV threshold keeps an edge pixel only above a
 // background-dependent coverage (~0.65 on blue sky), and per-pixel coverage

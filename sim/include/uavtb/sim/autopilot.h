@@ -131,6 +131,13 @@ class Autopilot {
 std::vector<Waypoint> FilletCorners(const Vec3& start, const std::vector<Waypoint>& path,
                                     double radius_m, double max_step_deg = 5.0);
 
+// Arc that turns a vehicle at `p_world` moving with `v_world` onto a course
+// toward `target` at `radius_m` (a Dubins turn-then-straight entry), sampled
+// every `max_step_deg`; empty when the vehicle is slow (< 1 m/s) or already
+// heads at the target. Used when a path starts in flight (path changes).
+std::vector<Waypoint> EntryTurn(const Vec3& p_world, const Vec3& v_world, const Waypoint& target,
+                                double radius_m, double max_step_deg = 5.0);
+
 // Mixer: body torques (N m) and collective thrust (N) -> rotor thrusts,
 // clamped to [0, thrust_max]. Priority when the rotors saturate: roll/pitch
 // first (scaled down only if they alone do not fit), then collective (shifted

@@ -4,11 +4,12 @@
 // apparent size with the leader's known span: depth z = fx * span / width_px
 // (pinhole: a segment of length span across the line of sight at depth z
 // covers fx * span / z pixels), and the measured point is the centre ray
-// scaled to that depth. The measurement, rotated into the world frame with the follower's own (ego)
-// pose, feeds a constant-velocity Kalman filter (state: position, velocity) whose measurement
-// covariance is anisotropic (range is much less certain than bearing). Track state: tracked while
-// detections arrive, coasting up to `coast_s` without one, lost after that (ARCHITECTURE.md: a lost
-// track is a value, not an error).
+// scaled to that depth. The measurement, rotated into the world frame with
+// the follower's own (ego) pose, feeds a constant-velocity Kalman filter
+// (state: position, velocity) whose measurement covariance is anisotropic
+// (range is much less certain than bearing). Track state: tracked while
+// detections arrive, coasting up to `coast_s` without one, lost after that
+// (ARCHITECTURE.md: a lost track is a value, not an error).
 #pragma once
 
 #include "uavtb/core/status.h"
@@ -28,7 +29,8 @@ struct LeaderTrackerOptions {
   // at 45° aspect. Off by default: in the rendered leader_follower scenario
   // the leader banks in the turn (narrowing it about as much as the aspect
   // widens it) while the velocity heading lags, and the model made the range
-  // worse there (formation RMS 2.04 m with it, 1.37 m without).
+  // worse there (formation error RMS / max 0.79 / 2.13 m with it, 0.64 /
+  // 1.78 m without).
   bool quad_x_aspect = false;
   double leader_rotor_radius_m = 0.127;
   // Added to the detection's box width before range-from-size. With the
@@ -46,8 +48,8 @@ struct LeaderTrackerOptions {
   // m/s, spread of the velocity prior when a track starts (the prior's mean is
   // the follower's own velocity).
   double init_speed_sigma = 5.0;
-  double coast_s = 1.0;            // coasting before the track is declared lost
-  double gate_sigma = 5.0;         // Mahalanobis gate for associating detections
+  double coast_s = 1.0;     // coasting before the track is declared lost
+  double gate_sigma = 5.0;  // Mahalanobis gate for associating detections
   // Below this horizontal speed, or below three times the velocity's standard
   // deviation, the heading estimate is held. 2.5 m/s: a stopping leader's
   // velocity estimate (range noise ~0.2 m/s rms along the line of sight) would
