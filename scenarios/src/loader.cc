@@ -96,6 +96,7 @@ constexpr Field<LeaderTrackerOptions> kTrackerFields[] = {
     {"quad_x_aspect", &LeaderTrackerOptions::quad_x_aspect},
     {"leader_rotor_radius_m", &LeaderTrackerOptions::leader_rotor_radius_m, kNonNegative},
     {"width_correction_px", &LeaderTrackerOptions::width_correction_px, Closed(-2, 2)},
+    {"min_width_px", &LeaderTrackerOptions::min_width_px, kNonNegative},
     {"bearing_sigma_px", &LeaderTrackerOptions::bearing_sigma_px, kPositive},
     {"size_sigma_px", &LeaderTrackerOptions::size_sigma_px, kPositive},
     {"accel_sigma", &LeaderTrackerOptions::accel_sigma, kPositive},
@@ -121,6 +122,8 @@ constexpr Field<FormationOptions> kGainFields[] = {
     {"kff", &FormationOptions::kff, kNonNegative},
     {"heading_rate_ff", &FormationOptions::heading_rate_ff, kNonNegative},
     {"heading_rate_tau_s", &FormationOptions::heading_rate_tau_s, kNonNegative},
+    {"max_heading_rate", &FormationOptions::max_heading_rate, kPositive},
+    {"heading_rate_min_speed", &FormationOptions::heading_rate_min_speed, kNonNegative},
 };
 constexpr Field<FormationOptions> kLimitFields[] = {
     {"integrator", &FormationOptions::integrator_limit, kNonNegative},

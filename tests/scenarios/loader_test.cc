@@ -268,9 +268,9 @@ TEST(OptionTablesTest, CoverEveryOptionsField) {
   EXPECT_EQ(sizeof(sim::AutopilotOptions), 29 * sizeof(double)) << "AutopilotOptions" << kHint;
   EXPECT_EQ(sizeof(perception::ColorBlobOptions), 9 * sizeof(int) + 4 + sizeof(double))
       << "ColorBlobOptions" << kHint;
-  EXPECT_EQ(sizeof(perception::LeaderTrackerOptions), 11 * sizeof(double))
+  EXPECT_EQ(sizeof(perception::LeaderTrackerOptions), 12 * sizeof(double))
       << "LeaderTrackerOptions" << kHint;
-  EXPECT_EQ(sizeof(control::FormationOptions), sizeof(Vec3) + 11 * sizeof(double))
+  EXPECT_EQ(sizeof(control::FormationOptions), sizeof(Vec3) + 13 * sizeof(double))
       << "FormationOptions" << kHint;
   EXPECT_EQ(sizeof(sim::WindOptions), sizeof(Vec3) + 3 * sizeof(double)) << "WindOptions" << kHint;
 }
