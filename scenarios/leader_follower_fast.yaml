@@ -14,7 +14,7 @@ vehicles:
   - name: leader
     start: {position: [0, 0, 30], yaw_deg: 0}
     livery: [1.0, 0.35, 0.0]
-    autopilot: {turn_radius_m: 40}   # coordinated turns instead of sharp corners
+    autopilot: {turn_radius_m: 40, max_accel_xy: 2}   # coordinated turns, gentle speed changes
     path:
       - {position: [480, 0, 30], speed: 8}
   - name: follower
