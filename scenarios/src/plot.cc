@@ -88,9 +88,11 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
                        area.y + area.height - (y - ry.lo) / (ry.hi - ry.lo) * area.height);
   };
 
-  for (const auto& [x0, x1] : spec.shaded_x) {
-    const cv::Point2d a = to_px(std::max(x0, rx.lo), ry.hi), b = to_px(std::min(x1, rx.hi), ry.lo);
-    cv::rectangle(img, cv::Point(a), cv::Point(b), cv::Scalar(215, 215, 245), cv::FILLED);
+  for (const auto& shade : spec.shaded) {
+    const cv::Point2d a = to_px(std::max(shade.x0, rx.lo), ry.hi);
+    const cv::Point2d b = to_px(std::min(shade.x1, rx.hi), ry.lo);
+    cv::rectangle(img, cv::Point(a), cv::Point(b), shade.color, cv::FILLED);
+    if (!shade.label.empty()) PutText(img, shade.label, cv::Point(a) + cv::Point(4, 16), 0.4);
   }
   const auto xt = NiceTicks(rx.lo, rx.hi), yt = NiceTicks(ry.lo, ry.hi);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;

@@ -8,10 +8,14 @@ namespace {
 const cv::Scalar kPalette[] = {cv::Scalar(0, 110, 230), cv::Scalar(200, 90, 20), cv::Scalar(60, 160, 60),
                                cv::Scalar(150, 60, 160), cv::Scalar(30, 30, 30)};
 
-std::vector<std::pair<double, double>> Blackouts(const Scenario& s) {
-  std::vector<std::pair<double, double>> out;
+// Intervals worth seeing behind a time plot: the settling time the metrics
+// exclude, camera blackouts and leader losses.
+std::vector<PlotShade> Shades(const Scenario& s) {
+  std::vector<PlotShade> out;
+  if (s.metrics_after_s > 0) out.push_back({0, s.metrics_after_s, cv::Scalar(232, 232, 232), "settling"});
   for (const auto& e : s.events) {
-    if (e.type != EventConfig::Type::kPathChange) out.emplace_back(e.from_s, e.to_s);
+    if (e.type == EventConfig::Type::kCameraBlackout) out.push_back({e.from_s, e.to_s, {}, "blackout"});
+    if (e.type == EventConfig::Type::kLeaderLoss) out.push_back({e.from_s, e.to_s, {}, "leader hidden"});
   }
   return out;
 }
@@ -47,7 +51,7 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   err.title = s.name + ": formation error";
   err.x_label = "time (s)";
   err.y_label = "error (m)";
-  err.shaded_x = Blackouts(s);
+  err.shaded = Shades(s);
   const auto t = rec.Series("t");
   for (size_t i = 0; i < s.controllers.size(); ++i) {
     const auto& f = s.controllers[i].vehicle;
@@ -61,7 +65,7 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   range.title = s.name + ": range to leader";
   range.x_label = "time (s)";
   range.y_label = "range (m)";
-  range.shaded_x = Blackouts(s);
+  range.shaded = Shades(s);
   for (const auto& c : s.controllers) {
     range.series.push_back({c.vehicle + " true", t, rec.Series(c.vehicle + "_range_true"), kPalette[0], 2});
     range.series.push_back({c.vehicle + " estimated", t, rec.Series(c.vehicle + "_range_est"), kPalette[1], 1});

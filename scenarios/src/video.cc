@@ -15,6 +15,36 @@ VideoRecorder::~VideoRecorder() {
   }
 }
 
+void VideoRecorder::DrawZoomInset(const cv::Mat& image, const perception::Detections& detections,
+                                  const render::ObjectLabel* truth) {
+  // A 4x magnified patch around the first detection (else the true target) in
+  // the top-right corner: at 20 m the leader is only a dozen pixels wide.
+  constexpr int kPatchW = 60, kPatchH = 40, kZoom = 4;
+  cv::Point2d centre;
+  if (!detections.empty()) {
+    centre = (detections.front().box.tl() + detections.front().box.br()) * 0.5;
+  } else if (truth && truth->in_view) {
+    centre = (cv::Point2d(truth->box.tl()) + cv::Point2d(truth->box.br())) * 0.5;
+  } else {
+    return;
+  }
+  cv::Rect patch(static_cast<int>(centre.x) - kPatchW / 2, static_cast<int>(centre.y) - kPatchH / 2,
+                 kPatchW, kPatchH);
+  patch &= cv::Rect(0, 0, image.cols, image.rows);
+  const cv::Size inset_size(kPatchW * kZoom, kPatchH * kZoom);
+  if (patch.area() == 0 || canvas_.cols < inset_size.width + 8 || canvas_.rows < inset_size.height + 56) {
+    return;
+  }
+  cv::Mat zoomed;
+  cv::resize(image(patch), zoomed, cv::Size(patch.width * kZoom, patch.height * kZoom), 0, 0,
+             cv::INTER_NEAREST);
+  const cv::Rect where(canvas_.cols - zoomed.cols - 4, 52, zoomed.cols, zoomed.rows);
+  zoomed.copyTo(canvas_(where));
+  cv::rectangle(canvas_, where, cv::Scalar(255, 255, 255), 1);
+  cv::putText(canvas_, "4x", where.tl() + cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
 Status VideoRecorder::Add(const render::Frame& frame, const perception::Detections& detections,
                           const perception::LeaderEstimate* estimate,
                           const render::ObjectLabel* truth) {
@@ -51,6 +81,7 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
     cv::putText(canvas_, line, cv::Point(8, 40), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(230, 230, 230),
                 1, cv::LINE_AA);
   }
+  DrawZoomInset(frame.image, detections, truth);
   writer_->write(canvas_);
   return Status::Ok();
 }

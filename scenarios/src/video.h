@@ -25,6 +25,9 @@ class VideoRecorder {
   Status Finish();
 
  private:
+  void DrawZoomInset(const cv::Mat& image, const perception::Detections& detections,
+                     const render::ObjectLabel* truth);
+
   std::filesystem::path path_, tmp_;
   double fps_;
   std::unique_ptr<cv::VideoWriter> writer_;

@@ -22,13 +22,20 @@ struct PlotSeries {
   bool mark_start = false;  // a dot at the first point
 };
 
+// A shaded x-interval (an event, an excluded settling time) with a label.
+struct PlotShade {
+  double x0 = 0, x1 = 0;
+  cv::Scalar color = cv::Scalar(215, 215, 245);  // BGR, light red
+  std::string label;
+};
+
 struct PlotSpec {
   std::string title, x_label, y_label;
   int width = 900, height = 600;
   bool equal_aspect = false;  // same metres per pixel on both axes (top-down maps)
   std::vector<PlotSeries> series;
   std::vector<std::pair<double, std::string>> hlines;  // y value, label
-  std::vector<std::pair<double, double>> shaded_x;     // [x0, x1] intervals
+  std::vector<PlotShade> shaded;
 };
 
 cv::Mat RenderPlot(const PlotSpec& spec);
