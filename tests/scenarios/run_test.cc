@@ -8,6 +8,7 @@
 
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/scenarios/runner.h"
+#include "uavtb/sim/world.h"
 
 namespace uavtb::scenarios {
 namespace {
@@ -22,8 +23,10 @@ Scenario Load(const std::string& file) {
 
 RunResult RunToEnd(const Scenario& s, RunOptions options = {}) {
   if (options.out_dir.empty()) options.write_outputs = false;
+  const int warnings_before = sim::MujocoWarningCount();
   auto r = RunScenario(s, options);
   EXPECT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(sim::MujocoWarningCount(), warnings_before) << "MuJoCo warned during the run";
   return r.value();
 }
 
