@@ -62,6 +62,30 @@ TEST(ScenarioRunTest, BlackoutLosesTrackAndFormationWhileControlStaysBlind) {
   EXPECT_GT(*with.Metric("formation_error_max"), 4.0);
 }
 
+TEST(ScenarioRunTest, FasterLeaderWithPathChangeStaysInFormation) {
+  const RunResult r = RunToEnd(Load("leader_follower_fast.yaml"));
+  EXPECT_TRUE(r.passed);
+  EXPECT_LE(*r.Metric("formation_error_max"), 4.0);
+}
+
+TEST(ScenarioRunTest, HiddenLeaderIsLostThenReacquired) {
+  Scenario s = Load("leader_follower.yaml");
+  s.duration_s = 20;
+  EventConfig loss;
+  loss.type = EventConfig::Type::kLeaderLoss;
+  loss.vehicle = "leader";
+  loss.from_s = 8;
+  loss.to_s = 12;
+  s.events.push_back(loss);
+  const RunResult r = RunToEnd(s);
+  // 4 s hidden: coasting for coast_s (1 s), then lost until it reappears.
+  EXPECT_GE(*r.Metric("longest_lost_s"), 2.5);
+  EXPECT_LE(*r.Metric("longest_lost_s"), 4.0);
+  // After it reappears the follower finds it again: the last seconds are tracked.
+  EXPECT_LT(*r.Metric("time_lost_s"), 5.0);
+  EXPECT_GT(*r.Metric("time_tracked_fraction"), 0.6);
+}
+
 TEST(ScenarioRunTest, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDiffers) {
   Scenario s = Load("leader_follower.yaml");
   s.duration_s = 8;
