@@ -47,7 +47,7 @@ int Run(const std::string& file, const uavtb::scenarios::RunOptions& options) {
   auto result = uavtb::scenarios::RunScenario(scenario.value(), options);
   if (!result.ok()) {
     std::cerr << "uavtb: " << result.status().message() << "\n";
-    return kExitBadInput;
+    return result.status().internal() ? kExitInternal : kExitBadInput;
   }
   PrintSummary(result.value());
   return result->passed ? kExitPass : kExitFail;

@@ -18,7 +18,7 @@ Status CommitTempFile(const std::filesystem::path& tmp, const std::filesystem::p
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    return Status::Error("cannot rename " + tmp.string() + " to " + path.string());
+    return Status::Internal("cannot rename " + tmp.string() + " to " + path.string());
   }
   return Status::Ok();
 }
@@ -27,13 +27,13 @@ Status WriteFileAtomic(const std::filesystem::path& path, std::string_view conte
   const auto tmp = TempPathFor(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::Error("cannot write " + tmp.string());
+    if (!out) return Status::Internal("cannot write " + tmp.string());
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     out.flush();
     if (!out) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      return Status::Error("write failed for " + path.string());
+      return Status::Internal("write failed for " + path.string());
     }
   }
   return CommitTempFile(tmp, path);

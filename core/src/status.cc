@@ -5,9 +5,18 @@ namespace uavtb {
 std::string InputErrorMessage(const std::string& file, int line, const std::string& key,
                               const std::string& what) {
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
+  // Appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on
+  // "literal" + std::string temporaries here.
+  if (line > 0) {
+    out += ':';
+    out += std::to_string(line);
+  }
   out += ": ";
-  if (!key.empty()) out += "key '" + key + "': ";
+  if (!key.empty()) {
+    out += "key '";
+    out += key;
+    out += "': ";
+  }
   out += what;
   return out;
 }

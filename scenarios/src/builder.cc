@@ -127,9 +127,14 @@ void ApplyEvents(const Scenario& s, Tick now, RunState& run) {
         }
         break;
       case EventConfig::Type::kLeaderLoss: {
-        const int label = LabelIdOf(*run.world, e.vehicle);
-        if (fires(e.from_s)) run.world->SetVisible(label, false);
-        if (fires(e.to_s)) run.world->SetVisible(label, true);
+        // Level, not edge: hidden while any leader_loss of this vehicle
+        // covers `now`, so overlapping events do not un-hide it early.
+        bool hidden = false;
+        for (const auto& other : s.events) {
+          hidden |= other.type == EventConfig::Type::kLeaderLoss && other.vehicle == e.vehicle &&
+                    now >= FromSeconds(other.from_s) && now < FromSeconds(other.to_s);
+        }
+        run.world->SetVisible(LabelIdOf(*run.world, e.vehicle), !hidden);
         break;
       }
       case EventConfig::Type::kCameraBlackout:

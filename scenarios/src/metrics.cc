@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace uavtb::scenarios {
 
@@ -36,17 +37,42 @@ void MetricsAccumulator::AddBearing(double error_deg) {
 }
 
 std::vector<MetricValue> MetricsAccumulator::Finish() const {
-  auto rms = [](double sq, long n) { return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto rms = [nan](double sq, long n) { return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : nan; };
   return {
       {"formation_error_rms", rms(sum_sq_, n_)},
-      {"formation_error_max", max_},
+      {"formation_error_max", n_ > 0 ? max_ : nan},
       {"final_formation_error", last_},
       {"longest_lost_s", lost_longest_s_},
       {"time_lost_s", lost_total_s_},
-      {"time_tracked_fraction", time_s_ > 0 ? tracked_s_ / time_s_ : 0.0},
+      {"time_tracked_fraction", time_s_ > 0 ? tracked_s_ / time_s_ : nan},
       {"range_error_rms", rms(range_sq_, range_n_)},
       {"bearing_error_rms_deg", rms(bearing_sq_, bearing_n_)},
   };
+}
+
+std::vector<MetricValue> WorstOf(const std::vector<MetricsAccumulator>& followers) {
+  std::vector<MetricValue> out;
+  for (const auto& f : followers) {
+    const std::vector<MetricValue> m = f.Finish();
+    if (out.empty()) {
+      out = m;
+      continue;
+    }
+    for (size_t i = 0; i < m.size(); ++i) {
+      double& v = out[i].value;
+      // NaN (no samples) propagates: std::min/max would hide it.
+      if (std::isnan(v) || std::isnan(m[i].value)) {
+        v = std::numeric_limits<double>::quiet_NaN();
+      } else if (m[i].name == "time_tracked_fraction") {
+        v = std::min(v, m[i].value);
+      } else {
+        v = std::max(v, m[i].value);
+      }
+    }
+  }
+  if (out.empty()) out = MetricsAccumulator(0).Finish();  // no followers: all NaN
+  return out;
 }
 
 std::vector<ExpectationResult> CheckExpectations(const std::vector<ExpectationConfig>& expectations,
@@ -63,7 +89,7 @@ std::vector<ExpectationResult> CheckExpectations(const std::vector<ExpectationCo
       r.pass = false;
     } else {
       r.value = it->value;
-      r.pass = (!e.min || r.value >= *e.min) && (!e.max || r.value <= *e.max);
+      r.pass = !std::isnan(r.value) && (!e.min || r.value >= *e.min) && (!e.max || r.value <= *e.max);
     }
     out.push_back(r);
   }

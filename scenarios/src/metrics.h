@@ -33,6 +33,11 @@ class MetricsAccumulator {
   long range_n_ = 0, bearing_n_ = 0;
 };
 
+// Combines per-follower metrics: the worst follower decides (largest error
+// and lost time, smallest tracked fraction). A metric without samples is NaN
+// (null in report.json), so an expectation on it fails.
+std::vector<MetricValue> WorstOf(const std::vector<MetricsAccumulator>& followers);
+
 // Checks each expectation against the metrics (a missing metric fails).
 std::vector<ExpectationResult> CheckExpectations(const std::vector<ExpectationConfig>& expectations,
                                                  const std::vector<MetricValue>& metrics);

@@ -36,6 +36,10 @@ std::string Recorder::ToCsv() const {
     for (size_t i = 0; i < r.size(); ++i) {
       if (i) out += ',';
       // 6 decimals: micrometres and microseconds; "-0.000000" is normalised.
+      if (std::isnan(r[i])) {  // not available (e.g. before the first estimate)
+        out += "nan";
+        continue;
+      }
       const double v = (std::abs(r[i]) < 5e-7) ? 0.0 : r[i];
       std::snprintf(buf, sizeof buf, "%.6f", v);
       out += buf;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "builder.h"
@@ -91,6 +92,21 @@ class Progress {
   double last_wall_ = -1;
 };
 
+// The files a run writes (docs/outputs.md), removed before a new run writes
+// into the same folder; other files there are left alone.
+void RemovePreviousOutputs(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const char* f : {"report.json", "timing.json", "timeseries.csv", "trajectories.png",
+                        "formation_error.png", "range.png"}) {
+    std::filesystem::remove(dir / f, ec);
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    if (entry.path().extension() == ".avi") std::filesystem::remove(entry.path(), ec);
+  }
+}
+
+Status Internal(const Status& st) { return st.internal() ? st : Status::Internal(st.message()); }
+
 const render::ObjectLabel* FindLabel(const render::GroundTruth& truth, int label_id) {
   for (const auto& l : truth.labels) {
     if (l.label_id == label_id) return &l;
@@ -119,6 +135,9 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
     std::error_code ec;
     std::filesystem::create_directories(result.out_dir, ec);
     if (ec) return Status::Error("cannot create output folder " + result.out_dir.string());
+    // A previous run's files must not sit beside this run's: report.json, the
+    // marker of a complete run, goes first and is written last.
+    RemovePreviousOutputs(result.out_dir);
     for (size_t i = 0; i < run.cameras.size(); ++i) {
       const auto& c = run.cameras[i];
       const bool chosen = s.output.video_camera.empty() ? (c.pipeline && video_camera < 0)
@@ -138,7 +157,8 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   const Tick end = FromSeconds(s.duration_s);
   const int record_id = run.scheduler->Add("recorder", RoundPeriod(s.output.record_rate_hz, step).period);
   Recorder recorder(Columns(s));
-  MetricsAccumulator metrics(s.metrics_after_s);
+  // One accumulator per follower; the report takes the worst of them.
+  std::vector<MetricsAccumulator> metrics(run.controllers.size(), MetricsAccumulator(s.metrics_after_s));
   StageTimer timer;
   Progress progress(opt.progress, s.duration_s);
 
@@ -153,11 +173,12 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         StageTimer::Scope scope(timer, "render");
         return run.renderer->Render(w, cam.full_name, cam.request, &truth);
       }();
-      if (!frame.ok()) return frame.status();
-      if (CameraBlackedOut(s, cam.full_name, t)) frame->image.setTo(cv::Scalar::all(0));
+      if (!frame.ok()) return Internal(frame.status());
+      const bool blacked_out = CameraBlackedOut(s, cam.full_name, t);
+      if (blacked_out) frame->image.setTo(cv::Scalar::all(0));
       ++cam.frames;
       const render::ObjectLabel* target = FindLabel(truth, cam.target_label_id);
-      if (target && target->in_view) ++cam.frames_target_visible;
+      if (target && target->in_view && !blacked_out) ++cam.frames_target_visible;
       LeaderEstimate estimate;
       if (cam.pipeline) {
         {
@@ -169,9 +190,15 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         if (estimate.has_measurement) {
           ++cam.frames_with_detection;
           if (target && target->in_view) {
-            metrics.AddRange(estimate.p_cam.norm(), target->p_cam_obj.norm());
+            // Filtered range against the true camera-to-leader distance; the
+            // bearing of the measurement against the true direction.
             const double c = estimate.p_cam.normalized().dot(target->p_cam_obj.normalized());
-            metrics.AddBearing(RadToDeg(std::acos(std::clamp(c, -1.0, 1.0))));
+            const double bearing_err_deg = RadToDeg(std::acos(std::clamp(c, -1.0, 1.0)));
+            for (size_t k = 0; k < run.controllers.size(); ++k) {
+              if (run.controllers[k].camera_stage != static_cast<int>(ci)) continue;
+              metrics[k].AddRange(estimate.range_m, target->range_m);
+              metrics[k].AddBearing(bearing_err_deg);
+            }
           }
         }
         cam.estimates.Push(estimate.available, estimate);
@@ -182,12 +209,13 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         if (Status st = video->Add(frame.value(), cam.pipeline ? cam.pipeline->last_detections() : none,
                                    cam.pipeline ? &estimate : nullptr, target);
             !st.ok()) {
-          return st;
+          return Internal(st);
         }
       }
     }
 
-    for (auto& ctl : run.controllers) {
+    for (size_t k = 0; k < run.controllers.size(); ++k) {
+      ControllerStage& ctl = run.controllers[k];
       if (!run.scheduler->Due(ctl.schedule_id, t)) continue;
       StageTimer::Scope scope(timer, "control");
       const LeaderEstimate* e = run.cameras[ctl.camera_stage].estimates.Latest(t);
@@ -200,7 +228,8 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       const double dt = ToSeconds(run.scheduler->period(ctl.schedule_id));
       ctl.command = control::ComputeFormation(ctl.config->formation, in, ctl.state, dt);
       run.vehicles[ctl.vehicle].autopilot->SetVelocitySetpoint(ctl.command.v_world, ctl.command.yaw_rad);
-      metrics.AddTrackState(in.leader.state, dt);
+      // The period after the last tick is not simulated, so it is not counted.
+      if (t < end) metrics[k].AddTrackState(in.leader.state, dt);
     }
 
     if (run.scheduler->Due(record_id, t)) {
@@ -211,18 +240,26 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         row.insert(row.end(), {st.p_world.x(), st.p_world.y(), st.p_world.z(), st.v_world.x(),
                                st.v_world.y(), st.v_world.z(), YawOf(st.q_world_body)});
       }
-      for (const auto& ctl : run.controllers) {
+      for (size_t k = 0; k < run.controllers.size(); ++k) {
+        const ControllerStage& ctl = run.controllers[k];
         const VehicleState f = w.EgoState(ctl.vehicle), l = w.EgoState(ctl.leader_vehicle);
         const Vec3 rel_true = l.p_world - f.p_world;
-        const LeaderEstimate& e = ctl.last_estimate;
-        const Vec3 rel_est = ctl.has_estimate ? Vec3(e.p_world - f.p_world) : Vec3::Zero();
+        // Before the first estimate there is nothing to record: NaN ("nan" in the CSV).
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        LeaderEstimate e = ctl.last_estimate;
+        if (!ctl.has_estimate) {
+          e.p_world = Vec3::Constant(nan);
+          e.range_m = nan;
+          e.heading_rad = nan;
+        }
+        const Vec3 rel_est = e.p_world - f.p_world;
         const Vec3 err = TrueFormationError(w, ctl);
-        metrics.AddFormation(ToSeconds(t), err.norm());
+        metrics[k].AddFormation(ToSeconds(t), err.norm());
         const auto& c = ctl.command;
         row.insert(row.end(),
                    {rel_true.x(), rel_true.y(), rel_true.z(), rel_est.x(), rel_est.y(), rel_est.z(),
                     e.p_world.x(), e.p_world.y(), e.p_world.z(), TrackCode(e.state), rel_true.norm(),
-                    ctl.has_estimate ? e.range_m : 0.0, TrueLeaderHeading(l), e.heading_rad, err.norm(),
+                    e.range_m, TrueLeaderHeading(l), e.heading_rad, err.norm(),
                     err.x(), err.y(), err.z(), c.v_world.x(), c.v_world.y(), c.v_world.z(), c.yaw_rad,
                     static_cast<double>(c.mode)});
       }
@@ -246,7 +283,7 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   }
   progress.Done();
 
-  result.metrics = metrics.Finish();
+  result.metrics = WorstOf(metrics);
   result.expectations = CheckExpectations(s.expectations, result.metrics);
   result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                               [](const ExpectationResult& e) { return e.pass; });
@@ -256,15 +293,17 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
 
   if (opt.write_outputs) {
     if (video) {
-      if (Status st = video->Finish(); !st.ok()) return st;
+      if (Status st = video->Finish(); !st.ok()) return Internal(st);
     }
-    if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok()) return st;
+    if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok()) return Internal(st);
     if (opt.plots) {
-      if (Status st = WriteRunPlots(s, recorder, result.out_dir); !st.ok()) return st;
+      if (Status st = WriteRunPlots(s, recorder, result.out_dir); !st.ok()) return Internal(st);
     }
-    if (Status st = WriteFileAtomic(result.out_dir / "timing.json", TimingJson(s, result)); !st.ok()) return st;
+    if (Status st = WriteFileAtomic(result.out_dir / "timing.json", TimingJson(s, result)); !st.ok()) {
+      return Internal(st);
+    }
     if (Status st = WriteFileAtomic(result.out_dir / "report.json", ReportJson(s, run, result)); !st.ok()) {
-      return st;
+      return Internal(st);
     }
   }
   return result;

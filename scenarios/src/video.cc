@@ -1,5 +1,7 @@
 #include "video.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
@@ -50,12 +52,12 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
                           const render::ObjectLabel* truth) {
   if (!writer_) {
     // The temporary keeps the .avi extension so OpenCV picks the container.
-    tmp_ = path_.parent_path() / (".tmp-" + path_.filename().string());
+    tmp_ = path_.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path_.filename().string());
     writer_ = std::make_unique<cv::VideoWriter>();
     if (!writer_->open(tmp_.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
                        fps_, frame.image.size())) {
       writer_.reset();
-      return Status::Error("cannot open video " + tmp_.string());
+      return Status::Internal("cannot open video " + tmp_.string());
     }
     // Quality 75 keeps a 60 s 640x480 video near 15 MB while overlays stay sharp.
     writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 75);

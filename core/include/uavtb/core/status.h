@@ -11,14 +11,20 @@ class Status {
  public:
   Status() = default;
   static Status Ok() { return Status(); }
-  static Status Error(std::string message) { return Status(std::move(message)); }
+  // Bad input: a scenario, MJCF, data file or argument (exit code 2).
+  static Status Error(std::string message) { return Status(std::move(message), false); }
+  // Something failed that the input did not cause: rendering, disk (exit code 3).
+  static Status Internal(std::string message) { return Status(std::move(message), true); }
 
   bool ok() const { return !failed_; }
+  bool internal() const { return internal_; }
   const std::string& message() const { return message_; }
 
  private:
-  explicit Status(std::string message) : failed_(true), message_(std::move(message)) {}
+  Status(std::string message, bool internal)
+      : failed_(true), internal_(internal), message_(std::move(message)) {}
   bool failed_ = false;
+  bool internal_ = false;
   std::string message_;
 };
 
