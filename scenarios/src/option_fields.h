@@ -80,7 +80,7 @@ inline constexpr Field<LeaderTrackerOptions> kTrackerFields[] = {
     {"quad_x_aspect", &LeaderTrackerOptions::quad_x_aspect},
     {"leader_rotor_radius_m", &LeaderTrackerOptions::leader_rotor_radius_m, kNonNegative},
     {"width_correction_px", &LeaderTrackerOptions::width_correction_px, Closed(-2, 2)},
-    {"min_width_px", &LeaderTrackerOptions::min_width_px, kNonNegative},
+    {"min_width_px", &LeaderTrackerOptions::min_width_px, AtLeast(0.5)},
     {"bearing_sigma_px", &LeaderTrackerOptions::bearing_sigma_px, kPositive},
     {"size_sigma_px", &LeaderTrackerOptions::size_sigma_px, kPositive},
     {"accel_sigma", &LeaderTrackerOptions::accel_sigma, kPositive},
