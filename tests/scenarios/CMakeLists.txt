@@ -5,3 +5,5 @@ uavtb_add_test(scenario_run_test SOURCES run_test.cc LIBS uavtb_scenarios LABELS
 uavtb_add_test(cli_test SOURCES cli_test.cc LIBS uavtb_core LABELS cli)
 target_compile_definitions(cli_test PRIVATE UAVTB_CLI="$<TARGET_FILE:uavtb>")
 add_dependencies(cli_test uavtb)
+uavtb_add_test(metrics_test SOURCES metrics_test.cc LIBS uavtb_scenarios LABELS unit)
+target_include_directories(metrics_test PRIVATE ${CMAKE_SOURCE_DIR}/scenarios/src)
