@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   std::string file, out;
   std::uint64_t seed = 0;
   bool no_video = false, no_plots = false, quiet = false;
-  CLI::App* run = app.add_subcommand("run", "Run a scenario (the default leader/follower scenario if none is given)");
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario (the default leader/follower scenario if none is given)");
   run->add_option("scenario", file, "scenario YAML file")->check(CLI::ExistingFile);
   CLI::Option* seed_opt = run->add_option("--seed", seed, "override the scenario's seed");
   run->add_option("--out", out, "output folder (default out/<scenario name>)");
@@ -73,7 +74,9 @@ int main(int argc, char** argv) {
 
   std::string check_file;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file without running it");
-  validate->add_option("scenario", check_file, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  validate->add_option("scenario", check_file, "scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
 
   try {
     app.parse(argc, argv);

@@ -7,17 +7,22 @@ namespace {
 
 const char* LevelName(LogLevel level) {
   switch (level) {
-    case LogLevel::kDebug: return "debug";
-    case LogLevel::kInfo: return "info";
-    case LogLevel::kWarning: return "warning";
-    case LogLevel::kError: return "error";
+    case LogLevel::kDebug:
+      return "debug";
+    case LogLevel::kInfo:
+      return "info";
+    case LogLevel::kWarning:
+      return "warning";
+    case LogLevel::kError:
+      return "error";
   }
   return "?";
 }
 
 LogSink& Sink() {
   static LogSink sink = [](LogLevel level, const std::string& msg) {
-    if (level >= LogLevel::kWarning) std::cerr << "uavtb: " << LevelName(level) << ": " << msg << "\n";
+    if (level >= LogLevel::kWarning)
+      std::cerr << "uavtb: " << LevelName(level) << ": " << msg << "\n";
   };
   return sink;
 }

@@ -36,7 +36,7 @@ struct CameraStage {
 struct ControllerStage {
   const ControllerConfig* config = nullptr;
   int vehicle = -1;
-  int camera_stage = -1;  // index into RunState::cameras
+  int camera_stage = -1;    // index into RunState::cameras
   int leader_vehicle = -1;  // the camera's target (metrics only)
   int schedule_id = -1;
   control::FormationState state;

@@ -38,7 +38,9 @@ void MetricsAccumulator::AddBearing(double error_deg) {
 
 std::vector<MetricValue> MetricsAccumulator::Finish() const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto rms = [nan](double sq, long n) { return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : nan; };
+  auto rms = [nan](double sq, long n) {
+    return n > 0 ? std::sqrt(sq / static_cast<double>(n)) : nan;
+  };
   return {
       {"formation_error_rms", rms(sum_sq_, n_)},
       {"formation_error_max", n_ > 0 ? max_ : nan},
@@ -89,7 +91,8 @@ std::vector<ExpectationResult> CheckExpectations(const std::vector<ExpectationCo
       r.pass = false;
     } else {
       r.value = it->value;
-      r.pass = !std::isnan(r.value) && (!e.min || r.value >= *e.min) && (!e.max || r.value <= *e.max);
+      r.pass =
+          !std::isnan(r.value) && (!e.min || r.value >= *e.min) && (!e.max || r.value <= *e.max);
     }
     out.push_back(r);
   }

@@ -109,7 +109,8 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
   for (const auto& [y, label] : spec.hlines) {
     const cv::Point a(to_px(rx.lo, y)), b(to_px(rx.hi, y));
     for (int x = a.x; x < b.x; x += 12) {
-      cv::line(img, cv::Point(x, a.y), cv::Point(std::min(x + 6, b.x), a.y), cv::Scalar(40, 40, 200), 2);
+      cv::line(img, cv::Point(x, a.y), cv::Point(std::min(x + 6, b.x), a.y),
+               cv::Scalar(40, 40, 200), 2);
     }
     PutText(img, label, cv::Point(b.x - 4, a.y - 6), 0.45, 2, 0);
   }
@@ -132,7 +133,8 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     } else if (pts.size() > 1) {
       cv::polylines(plot, pts, false, s.color, s.thickness, cv::LINE_AA);
     }
-    if (s.mark_start && !pts.empty()) cv::circle(plot, pts.front(), 5, s.color, cv::FILLED, cv::LINE_AA);
+    if (s.mark_start && !pts.empty())
+      cv::circle(plot, pts.front(), 5, s.color, cv::FILLED, cv::LINE_AA);
   }
   cv::rectangle(img, area, kInk, 1);
 
@@ -143,11 +145,13 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     int base = 0;
     const cv::Size sz = cv::getTextSize(spec.y_label, kFont, 0.55, 1, &base);
     cv::Mat label(sz.height + base + 4, sz.width + 4, CV_8UC3, cv::Scalar(255, 255, 255));
-    cv::putText(label, spec.y_label, cv::Point(2, sz.height + 2), kFont, 0.55, kInk, 1, cv::LINE_AA);
+    cv::putText(label, spec.y_label, cv::Point(2, sz.height + 2), kFont, 0.55, kInk, 1,
+                cv::LINE_AA);
     cv::Mat rotated;
     cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
     const int y0 = std::max(0, area.y + area.height / 2 - rotated.rows / 2);
-    if (y0 + rotated.rows <= img.rows) rotated.copyTo(img(cv::Rect(4, y0, rotated.cols, rotated.rows)));
+    if (y0 + rotated.rows <= img.rows)
+      rotated.copyTo(img(cv::Rect(4, y0, rotated.cols, rotated.rows)));
   }
   // Legend, top right inside the area.
   int ly = area.y + 18;
@@ -156,8 +160,8 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     int base = 0;
     const cv::Size sz = cv::getTextSize(s.label, kFont, 0.45, 1, &base);
     const int x1 = area.x + area.width - 10, x0 = x1 - sz.width - 36;
-    cv::rectangle(img, cv::Point(x0 - 4, ly - 12), cv::Point(x1 + 4, ly + 6), cv::Scalar(255, 255, 255),
-                  cv::FILLED);
+    cv::rectangle(img, cv::Point(x0 - 4, ly - 12), cv::Point(x1 + 4, ly + 6),
+                  cv::Scalar(255, 255, 255), cv::FILLED);
     cv::line(img, cv::Point(x0, ly - 3), cv::Point(x0 + 26, ly - 3), s.color, 2, cv::LINE_AA);
     cv::putText(img, s.label, cv::Point(x0 + 32, ly + 2), kFont, 0.45, kInk, 1, cv::LINE_AA);
     ly += 20;
@@ -167,8 +171,10 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
 
 Status WritePlotPng(const PlotSpec& spec, const std::filesystem::path& path) {
   std::vector<uchar> png;
-  if (!cv::imencode(".png", RenderPlot(spec), png)) return Status::Error("cannot encode " + path.string());
-  return WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  if (!cv::imencode(".png", RenderPlot(spec), png))
+    return Status::Error("cannot encode " + path.string());
+  return WriteFileAtomic(path,
+                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace uavtb::scenarios

@@ -5,17 +5,21 @@
 namespace uavtb::scenarios {
 namespace {
 
-const cv::Scalar kPalette[] = {cv::Scalar(0, 110, 230), cv::Scalar(200, 90, 20), cv::Scalar(60, 160, 60),
-                               cv::Scalar(150, 60, 160), cv::Scalar(30, 30, 30)};
+const cv::Scalar kPalette[] = {cv::Scalar(0, 110, 230), cv::Scalar(200, 90, 20),
+                               cv::Scalar(60, 160, 60), cv::Scalar(150, 60, 160),
+                               cv::Scalar(30, 30, 30)};
 
 // Intervals worth seeing behind a time plot: the settling time the metrics
 // exclude, camera blackouts and leader losses.
 std::vector<PlotShade> Shades(const Scenario& s) {
   std::vector<PlotShade> out;
-  if (s.metrics_after_s > 0) out.push_back({0, s.metrics_after_s, cv::Scalar(232, 232, 232), "settling"});
+  if (s.metrics_after_s > 0)
+    out.push_back({0, s.metrics_after_s, cv::Scalar(232, 232, 232), "settling"});
   for (const auto& e : s.events) {
-    if (e.type == EventConfig::Type::kCameraBlackout) out.push_back({e.from_s, e.to_s, {}, "blackout"});
-    if (e.type == EventConfig::Type::kLeaderLoss) out.push_back({e.from_s, e.to_s, {}, "leader hidden"});
+    if (e.type == EventConfig::Type::kCameraBlackout)
+      out.push_back({e.from_s, e.to_s, {}, "blackout"});
+    if (e.type == EventConfig::Type::kLeaderLoss)
+      out.push_back({e.from_s, e.to_s, {}, "leader hidden"});
   }
   return out;
 }
@@ -42,8 +46,10 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   }
   for (const auto& c : s.controllers) {
     // The follower's estimate of its leader, in world coordinates.
-    std::vector<double> ex = rec.Series(c.vehicle + "_est_leader_x"), ey = rec.Series(c.vehicle + "_est_leader_y");
-    traj.series.push_back({c.vehicle + "'s estimate of leader", ex, ey, cv::Scalar(30, 30, 30), 1, true, false});
+    std::vector<double> ex = rec.Series(c.vehicle + "_est_leader_x"),
+                        ey = rec.Series(c.vehicle + "_est_leader_y");
+    traj.series.push_back(
+        {c.vehicle + "'s estimate of leader", ex, ey, cv::Scalar(30, 30, 30), 1, true, false});
   }
   if (Status st = WritePlotPng(traj, dir / "trajectories.png"); !st.ok()) return st;
 
@@ -55,7 +61,8 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   const auto t = rec.Series("t");
   for (size_t i = 0; i < s.controllers.size(); ++i) {
     const auto& f = s.controllers[i].vehicle;
-    err.series.push_back({f + " true error", t, rec.Series(f + "_formation_err"), kPalette[i % 5], 2});
+    err.series.push_back(
+        {f + " true error", t, rec.Series(f + "_formation_err"), kPalette[i % 5], 2});
   }
   if (auto b = Bound(s, "formation_error_max")) err.hlines.push_back({*b, "max bound"});
   if (auto b = Bound(s, "formation_error_rms")) err.hlines.push_back({*b, "rms bound"});
@@ -67,8 +74,10 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   range.y_label = "range (m)";
   range.shaded = Shades(s);
   for (const auto& c : s.controllers) {
-    range.series.push_back({c.vehicle + " true", t, rec.Series(c.vehicle + "_range_true"), kPalette[0], 2});
-    range.series.push_back({c.vehicle + " estimated", t, rec.Series(c.vehicle + "_range_est"), kPalette[1], 1});
+    range.series.push_back(
+        {c.vehicle + " true", t, rec.Series(c.vehicle + "_range_true"), kPalette[0], 2});
+    range.series.push_back(
+        {c.vehicle + " estimated", t, rec.Series(c.vehicle + "_range_est"), kPalette[1], 1});
   }
   return WritePlotPng(range, dir / "range.png");
 }

@@ -42,11 +42,29 @@ std::vector<std::string> Columns(const Scenario& s) {
   }
   for (const auto& ctl : s.controllers) {
     const std::string& f = ctl.vehicle;
-    for (const char* k :
-         {"_true_rel_x", "_true_rel_y", "_true_rel_z", "_est_rel_x", "_est_rel_y", "_est_rel_z",
-          "_est_leader_x", "_est_leader_y", "_est_leader_z", "_track", "_range_true", "_range_est",
-          "_leader_heading_true", "_leader_heading_est", "_formation_err", "_err_x", "_err_y",
-          "_err_z", "_cmd_vx", "_cmd_vy", "_cmd_vz", "_cmd_yaw", "_mode"}) {
+    for (const char* k : {"_true_rel_x",
+                          "_true_rel_y",
+                          "_true_rel_z",
+                          "_est_rel_x",
+                          "_est_rel_y",
+                          "_est_rel_z",
+                          "_est_leader_x",
+                          "_est_leader_y",
+                          "_est_leader_z",
+                          "_track",
+                          "_range_true",
+                          "_range_est",
+                          "_leader_heading_true",
+                          "_leader_heading_est",
+                          "_formation_err",
+                          "_err_x",
+                          "_err_y",
+                          "_err_z",
+                          "_cmd_vx",
+                          "_cmd_vy",
+                          "_cmd_vz",
+                          "_cmd_yaw",
+                          "_mode"}) {
       c.push_back(f + k);
     }
   }
@@ -65,7 +83,8 @@ double TrueLeaderHeading(const VehicleState& leader) {
 // True formation error of one follower: ground truth, metrics only.
 Vec3 TrueFormationError(const sim::World& w, const ControllerStage& c) {
   const VehicleState leader = w.EgoState(c.leader_vehicle);
-  const Vec3 p_des = leader.p_world + RotZ(TrueLeaderHeading(leader)) * c.config->formation.offset_leader_frame;
+  const Vec3 p_des =
+      leader.p_world + RotZ(TrueLeaderHeading(leader)) * c.config->formation.offset_leader_frame;
   return w.EgoState(c.vehicle).p_world - p_des;
 }
 
@@ -79,7 +98,8 @@ class Progress {
     const int filled = static_cast<int>(frac * 30);
     const double eta = frac > 0 ? wall_s * (1 - frac) / frac : 0;
     std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  sim %.1f/%.0f s  ETA %.0f s ", filled,
-                 "##############################", 30 - filled, "", frac * 100, sim_s, duration_s_, eta);
+                 "##############################", 30 - filled, "", frac * 100, sim_s, duration_s_,
+                 eta);
     std::fflush(stderr);
   }
   void Done() {
@@ -148,17 +168,20 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       const auto& c = run.cameras[video_camera];
       std::string file = c.full_name;
       std::replace(file.begin(), file.end(), '/', '_');
-      video = std::make_unique<VideoRecorder>(result.out_dir / (file + ".avi"),
-                                              1e6 / static_cast<double>(run.scheduler->period(c.schedule_id)));
+      video = std::make_unique<VideoRecorder>(
+          result.out_dir / (file + ".avi"),
+          1e6 / static_cast<double>(run.scheduler->period(c.schedule_id)));
     }
   }
 
   const Tick step = w.timestep();
   const Tick end = FromSeconds(s.duration_s);
-  const int record_id = run.scheduler->Add("recorder", RoundPeriod(s.output.record_rate_hz, step).period);
+  const int record_id =
+      run.scheduler->Add("recorder", RoundPeriod(s.output.record_rate_hz, step).period);
   Recorder recorder(Columns(s));
   // One accumulator per follower; the report takes the worst of them.
-  std::vector<MetricsAccumulator> metrics(run.controllers.size(), MetricsAccumulator(s.metrics_after_s));
+  std::vector<MetricsAccumulator> metrics(run.controllers.size(),
+                                          MetricsAccumulator(s.metrics_after_s));
   StageTimer timer;
   Progress progress(opt.progress, s.duration_s);
 
@@ -206,8 +229,9 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       if (video && static_cast<int>(ci) == video_camera) {
         StageTimer::Scope scope(timer, "video");
         const perception::Detections none;
-        if (Status st = video->Add(frame.value(), cam.pipeline ? cam.pipeline->last_detections() : none,
-                                   cam.pipeline ? &estimate : nullptr, target);
+        if (Status st =
+                video->Add(frame.value(), cam.pipeline ? cam.pipeline->last_detections() : none,
+                           cam.pipeline ? &estimate : nullptr, target);
             !st.ok()) {
           return Internal(st);
         }
@@ -227,7 +251,8 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       ctl.last_estimate = in.leader;
       const double dt = ToSeconds(run.scheduler->period(ctl.schedule_id));
       ctl.command = control::ComputeFormation(ctl.config->formation, in, ctl.state, dt);
-      run.vehicles[ctl.vehicle].autopilot->SetVelocitySetpoint(ctl.command.v_world, ctl.command.yaw_rad);
+      run.vehicles[ctl.vehicle].autopilot->SetVelocitySetpoint(ctl.command.v_world,
+                                                               ctl.command.yaw_rad);
       // The period after the last tick is not simulated, so it is not counted.
       if (t < end) metrics[k].AddTrackState(in.leader.state, dt);
     }
@@ -256,12 +281,29 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         const Vec3 err = TrueFormationError(w, ctl);
         metrics[k].AddFormation(ToSeconds(t), err.norm());
         const auto& c = ctl.command;
-        row.insert(row.end(),
-                   {rel_true.x(), rel_true.y(), rel_true.z(), rel_est.x(), rel_est.y(), rel_est.z(),
-                    e.p_world.x(), e.p_world.y(), e.p_world.z(), TrackCode(e.state), rel_true.norm(),
-                    e.range_m, TrueLeaderHeading(l), e.heading_rad, err.norm(),
-                    err.x(), err.y(), err.z(), c.v_world.x(), c.v_world.y(), c.v_world.z(), c.yaw_rad,
-                    static_cast<double>(c.mode)});
+        row.insert(row.end(), {rel_true.x(),
+                               rel_true.y(),
+                               rel_true.z(),
+                               rel_est.x(),
+                               rel_est.y(),
+                               rel_est.z(),
+                               e.p_world.x(),
+                               e.p_world.y(),
+                               e.p_world.z(),
+                               TrackCode(e.state),
+                               rel_true.norm(),
+                               e.range_m,
+                               TrueLeaderHeading(l),
+                               e.heading_rad,
+                               err.norm(),
+                               err.x(),
+                               err.y(),
+                               err.z(),
+                               c.v_world.x(),
+                               c.v_world.y(),
+                               c.v_world.z(),
+                               c.yaw_rad,
+                               static_cast<double>(c.mode)});
       }
       recorder.Add(std::move(row));
     }
@@ -278,8 +320,9 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       StageTimer::Scope scope(timer, "physics");
       w.Step();
     }
-    progress.Update(ToSeconds(t),
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    progress.Update(
+        ToSeconds(t),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   }
   progress.Done();
 
@@ -288,21 +331,25 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                               [](const ExpectationResult& e) { return e.pass; });
   result.timings = timer.Summary();
-  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.real_time_factor = s.duration_s / result.wall_s;
 
   if (opt.write_outputs) {
     if (video) {
       if (Status st = video->Finish(); !st.ok()) return Internal(st);
     }
-    if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok()) return Internal(st);
+    if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok())
+      return Internal(st);
     if (opt.plots) {
       if (Status st = WriteRunPlots(s, recorder, result.out_dir); !st.ok()) return Internal(st);
     }
-    if (Status st = WriteFileAtomic(result.out_dir / "timing.json", TimingJson(s, result)); !st.ok()) {
+    if (Status st = WriteFileAtomic(result.out_dir / "timing.json", TimingJson(s, result));
+        !st.ok()) {
       return Internal(st);
     }
-    if (Status st = WriteFileAtomic(result.out_dir / "report.json", ReportJson(s, run, result)); !st.ok()) {
+    if (Status st = WriteFileAtomic(result.out_dir / "report.json", ReportJson(s, run, result));
+        !st.ok()) {
       return Internal(st);
     }
   }

@@ -19,7 +19,8 @@ class StageTimer {
         : t_(t), stage_(stage), start_(std::chrono::steady_clock::now()) {}
     ~Scope() {
       t_.samples_[stage_].push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+              .count());
     }
 
    private:

@@ -34,7 +34,8 @@ void VideoRecorder::DrawZoomInset(const cv::Mat& image, const perception::Detect
                  kPatchW, kPatchH);
   patch &= cv::Rect(0, 0, image.cols, image.rows);
   const cv::Size inset_size(kPatchW * kZoom, kPatchH * kZoom);
-  if (patch.area() == 0 || canvas_.cols < inset_size.width + 8 || canvas_.rows < inset_size.height + 56) {
+  if (patch.area() == 0 || canvas_.cols < inset_size.width + 8 ||
+      canvas_.rows < inset_size.height + 56) {
     return;
   }
   cv::Mat zoomed;
@@ -52,10 +53,11 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
                           const render::ObjectLabel* truth) {
   if (!writer_) {
     // The temporary keeps the .avi extension so OpenCV picks the container.
-    tmp_ = path_.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path_.filename().string());
+    tmp_ = path_.parent_path() /
+           (".tmp-" + std::to_string(::getpid()) + "-" + path_.filename().string());
     writer_ = std::make_unique<cv::VideoWriter>();
-    if (!writer_->open(tmp_.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                       fps_, frame.image.size())) {
+    if (!writer_->open(tmp_.string(), cv::CAP_OPENCV_MJPEG,
+                       cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, frame.image.size())) {
       writer_.reset();
       return Status::Internal("cannot open video " + tmp_.string());
     }
@@ -67,7 +69,8 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
     cv::rectangle(canvas_, truth->box, cv::Scalar(200, 200, 200), 1);
   }
   for (const auto& d : detections) {
-    cv::rectangle(canvas_, cv::Rect(d.box) + cv::Point(-3, -3) + cv::Size(6, 6), cv::Scalar(0, 220, 0), 2);
+    cv::rectangle(canvas_, cv::Rect(d.box) + cv::Point(-3, -3) + cv::Size(6, 6),
+                  cv::Scalar(0, 220, 0), 2);
   }
   char line[160];
   const char* state = estimate ? perception::TrackStateName(estimate->state) : "no estimate";
@@ -76,12 +79,13 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
                                 ? cv::Scalar(0, 220, 0)
                                 : cv::Scalar(0, 140, 255);
   cv::rectangle(canvas_, cv::Rect(0, 0, canvas_.cols, 48), cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(canvas_, line, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, colour, 1, cv::LINE_AA);
+  cv::putText(canvas_, line, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, colour, 1,
+              cv::LINE_AA);
   if (estimate) {
     std::snprintf(line, sizeof line, "range est %.1f m  true %.1f m", estimate->range_m,
                   truth ? truth->range_m : 0.0);
-    cv::putText(canvas_, line, cv::Point(8, 40), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(230, 230, 230),
-                1, cv::LINE_AA);
+    cv::putText(canvas_, line, cv::Point(8, 40), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
   }
   DrawZoomInset(frame.image, detections, truth);
   writer_->write(canvas_);

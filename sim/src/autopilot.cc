@@ -184,7 +184,8 @@ Vec3 Autopilot::PathVelocity(const VehicleState& ego, double dt) {
     path_start_pending_ = false;
     if (opt_.turn_radius_m > 0) {
       // A path that starts in flight begins with a turn onto its first leg.
-      std::vector<Waypoint> entry = EntryTurn(ego.p_world, ego.v_world, path_.front(), opt_.turn_radius_m);
+      std::vector<Waypoint> entry =
+          EntryTurn(ego.p_world, ego.v_world, path_.front(), opt_.turn_radius_m);
       const Vec3 corner_start = entry.empty() ? path_start_ : entry.back().p_world;
       std::vector<Waypoint> rest = FilletCorners(corner_start, path_, opt_.turn_radius_m);
       entry.insert(entry.end(), rest.begin(), rest.end());

@@ -39,8 +39,10 @@ std::vector<Waypoint> FilletCorners(const Vec3& start, const std::vector<Waypoin
     const Vec2 left1(-u1.y(), u1.x());
     const Vec2 centre = t1 + (turn > 0 ? 1.0 : -1.0) * r * left1;
     const Vec2 from = t1 - centre;
-    const int steps = std::max(2, static_cast<int>(std::ceil(RadToDeg(std::abs(turn)) / max_step_deg)));
-    const double z1 = a.z() + (b.z() - a.z()) * (1.0 - d / lab), z2 = b.z() + (c.z() - b.z()) * (d / lbc);
+    const int steps =
+        std::max(2, static_cast<int>(std::ceil(RadToDeg(std::abs(turn)) / max_step_deg)));
+    const double z1 = a.z() + (b.z() - a.z()) * (1.0 - d / lab),
+                 z2 = b.z() + (c.z() - b.z()) * (d / lbc);
     for (int i = 0; i <= steps; ++i) {
       const double f = static_cast<double>(i) / steps;
       const double ang = turn * f;
@@ -52,7 +54,6 @@ std::vector<Waypoint> FilletCorners(const Vec3& start, const std::vector<Waypoin
   out.push_back(path.back());
   return out;
 }
-
 
 std::vector<Waypoint> EntryTurn(const Vec3& p_world, const Vec3& v_world, const Waypoint& target,
                                 double radius_m, double max_step_deg) {

@@ -5,7 +5,8 @@
 namespace uavtb::sim {
 
 Status WindOptions::Validate() const {
-  if (!(gust_sigma_xy >= 0) || !(gust_sigma_z >= 0)) return Status::Error("gust sigma must be >= 0");
+  if (!(gust_sigma_xy >= 0) || !(gust_sigma_z >= 0))
+    return Status::Error("gust sigma must be >= 0");
   if (!(gust_tau_s > 0)) return Status::Error("gust_tau_s must be > 0");
   if (!mean_world.allFinite()) return Status::Error("mean wind must be finite");
   return Status::Ok();

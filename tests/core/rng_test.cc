@@ -41,7 +41,11 @@ TEST(RngTest, StreamsAreUncorrelated) {
   double sab = 0, sa = 0, sb = 0, saa = 0, sbb = 0;
   for (int i = 0; i < n; ++i) {
     const double x = a.Uniform(), y = b.Uniform();
-    sab += x * y; sa += x; sb += y; saa += x * x; sbb += y * y;
+    sab += x * y;
+    sa += x;
+    sb += y;
+    saa += x * x;
+    sbb += y * y;
   }
   const double cov = sab / n - (sa / n) * (sb / n);
   const double r = cov / std::sqrt((saa / n - sa * sa / n / n) * (sbb / n - sb * sb / n / n));
@@ -54,7 +58,8 @@ TEST(RngTest, NormalMomentsAndUniformRange) {
   double s = 0, ss = 0;
   for (int i = 0; i < n; ++i) {
     const double x = rng.Normal(2.0, 3.0);
-    s += x; ss += x * x;
+    s += x;
+    ss += x * x;
   }
   const double mean = s / n, var = ss / n - mean * mean;
   EXPECT_NEAR(mean, 2.0, 0.06);

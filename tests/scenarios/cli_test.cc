@@ -5,13 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <sstream>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace {

@@ -18,8 +18,8 @@ class Rng {
   Rng(std::uint64_t seed, std::string_view stage, std::string_view instance = {});
 
   std::uint64_t NextU64();
-  double Uniform();                      // [0, 1)
-  double Uniform(double lo, double hi);  // [lo, hi)
+  double Uniform();                                           // [0, 1)
+  double Uniform(double lo, double hi);                       // [lo, hi)
   std::int64_t UniformInt(std::int64_t lo, std::int64_t hi);  // [lo, hi] inclusive
   double Normal(double mean = 0.0, double stddev = 1.0);
   bool Bernoulli(double p);

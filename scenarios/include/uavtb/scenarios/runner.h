@@ -14,12 +14,12 @@
 namespace uavtb::scenarios {
 
 struct RunOptions {
-  std::filesystem::path out_dir;        // empty: out/<scenario name>
-  std::optional<std::uint64_t> seed;    // overrides the scenario's seed
-  bool video = true;                    // also needs output.video in the scenario
+  std::filesystem::path out_dir;      // empty: out/<scenario name>
+  std::optional<std::uint64_t> seed;  // overrides the scenario's seed
+  bool video = true;                  // also needs output.video in the scenario
   bool plots = true;
-  bool write_outputs = true;            // false: compute metrics only (tests)
-  bool progress = false;                // progress bar with ETA on stderr
+  bool write_outputs = true;  // false: compute metrics only (tests)
+  bool progress = false;      // progress bar with ETA on stderr
 };
 
 struct MetricValue {

@@ -64,10 +64,10 @@ struct ControllerConfig {
 struct EventConfig {
   enum class Type { kPathChange, kCameraBlackout, kLeaderLoss };
   Type type = Type::kPathChange;
-  double at_s = 0;     // path_change
+  double at_s = 0;              // path_change
   double from_s = 0, to_s = 0;  // camera_blackout, leader_loss
-  std::string vehicle; // path_change, leader_loss
-  std::string camera;  // camera_blackout: "<vehicle>/<camera>"
+  std::string vehicle;          // path_change, leader_loss
+  std::string camera;           // camera_blackout: "<vehicle>/<camera>"
   std::vector<sim::Waypoint> path;
   int line = 0;
 };
@@ -92,8 +92,8 @@ struct Scenario {
   std::vector<std::uint64_t> seeds;  // optional list for regression runs
   double duration_s = 60.0;
   double physics_dt_s = 0.002;
-  double metrics_after_s = 5.0;      // settling time excluded from formation metrics
-  std::filesystem::path world_file;  // resolved, exists
+  double metrics_after_s = 5.0;            // settling time excluded from formation metrics
+  std::filesystem::path world_file;        // resolved, exists
   std::filesystem::path vehicle_template;  // resolved, exists
   std::vector<VehicleConfig> vehicles;
   std::vector<sim::ActorSpec> actors;

@@ -17,7 +17,7 @@
 namespace uavtb::scenarios {
 
 struct RoundedPeriod {
-  Tick period = 0;          // a positive multiple of the physics step
+  Tick period = 0;  // a positive multiple of the physics step
   double requested_hz = 0;
   double actual_hz = 0;
 };
