@@ -154,6 +154,22 @@ struct Field {
   Range range = kAnyNumber;
 };
 
+// Reads every field of `fields` that `m` holds into `out`.
+template <class Options, std::size_t N>
+void ReadFieldValues(const Map& m, const Field<Options> (&fields)[N], Options& out) {
+  for (const auto& f : fields) {
+    std::visit(
+        [&](auto member) {
+          if constexpr (std::is_same_v<decltype(member), bool Options::*>) {
+            m.Read(f.key, out.*member);
+          } else {
+            m.Read(f.key, out.*member, f.range);
+          }
+        },
+        f.member);
+  }
+}
+
 // Opens block `key` of `parent` (if present) with the fields' keys and reads
 // every field that is given.
 template <class Options, std::size_t N>
@@ -164,18 +180,19 @@ std::optional<Map> ReadFields(const Map& parent, std::string_view key,
   Keys keys;
   for (const auto& f : fields) keys.push_back(f.key);
   std::optional<Map> m = Map::Open(*block, keys);
-  if (!m) return m;
-  for (const auto& f : fields) {
-    std::visit(
-        [&](auto member) {
-          if constexpr (std::is_same_v<decltype(member), bool Options::*>) {
-            m->Read(f.key, out.*member);
-          } else {
-            m->Read(f.key, out.*member, f.range);
-          }
-        },
-        f.member);
-  }
+  if (m) ReadFieldValues(*m, fields, out);
+  return m;
+}
+
+// Reads `fields` from the mapping `item` itself, which may also hold the
+// keys in `extra` (e.g. an injector's `type`); unknown keys are errors.
+template <class Options, std::size_t N>
+std::optional<Map> ReadFieldsInline(const Value& item, const Keys& extra,
+                                    const Field<Options> (&fields)[N], Options& out) {
+  Keys keys = extra;
+  for (const auto& f : fields) keys.push_back(f.key);
+  std::optional<Map> m = Map::Open(item, keys);
+  if (m) ReadFieldValues(*m, fields, out);
   return m;
 }
 
