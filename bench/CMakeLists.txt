@@ -6,3 +6,7 @@ target_compile_definitions(bench_render PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE
 add_executable(bench_perception bench_perception.cc)
 target_link_libraries(bench_perception PRIVATE uavtb_perception benchmark::benchmark uavtb_warnings)
 target_compile_definitions(bench_perception PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+add_executable(bench_inject bench_inject.cc)
+target_link_libraries(bench_inject PRIVATE uavtb_render benchmark::benchmark uavtb_warnings)
+target_compile_definitions(bench_inject PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

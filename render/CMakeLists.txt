@@ -1,6 +1,9 @@
 add_library(uavtb_render
   src/camera_model.cc
   src/gl_context.cc
+  src/inject/injector.cc
+  src/inject/motion_blur.cc
+  src/inject/noise.cc
   src/labels.cc
   src/pixel_convert.cc
   src/renderer.cc

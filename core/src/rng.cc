@@ -81,4 +81,38 @@ double Rng::Normal(double mean, double stddev) {
 
 bool Rng::Bernoulli(double p) { return Uniform() < p; }
 
+std::int64_t Rng::Poisson(double mean) {
+  if (!(mean > 0)) return 0;
+  if (mean < 30) {
+    // Knuth: count uniforms until their product drops below exp(-mean).
+    const double limit = std::exp(-mean);
+    std::int64_t k = 0;
+    double product = Uniform();
+    while (product > limit) {
+      ++k;
+      product *= Uniform();
+    }
+    return k;
+  }
+  // Hoermann (1993), algorithm PTRS; valid for mean >= 10.
+  const double sqrt_mean = std::sqrt(mean);
+  const double log_mean = std::log(mean);
+  const double b = 0.931 + 2.53 * sqrt_mean;
+  const double a = -0.059 + 0.02483 * b;
+  const double inv_alpha = 1.1239 + 1.1328 / (b - 3.4);
+  const double v_r = 0.9277 - 3.6224 / (b - 2);
+  while (true) {
+    const double u = Uniform() - 0.5;
+    const double v = Uniform();
+    const double us = 0.5 - std::abs(u);
+    const double k = std::floor((2 * a / us + b) * u + mean + 0.43);
+    if (us >= 0.07 && v <= v_r) return static_cast<std::int64_t>(k);  // squeeze
+    if (k < 0 || (us < 0.013 && v > us)) continue;
+    if (std::log(v) + std::log(inv_alpha) - std::log(a / (us * us) + b) <=
+        -mean + k * log_mean - std::lgamma(k + 1)) {
+      return static_cast<std::int64_t>(k);
+    }
+  }
+}
+
 }  // namespace uavtb

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace uavtb {
@@ -72,6 +73,28 @@ TEST(RngTest, NormalMomentsAndUniformRange) {
     EXPECT_GE(u, 0.0);
     EXPECT_LT(u, 1.0);
   }
+}
+
+// Covers both branches: Knuth below mean 30, PTRS from 30 on.
+TEST(RngTest, PoissonMeanAndVarianceEqualTheMean) {
+  for (const double mean : {0.5, 4.0, 29.5, 30.0, 75.0, 1000.0}) {
+    Rng rng(13, "poisson", std::to_string(mean));
+    const int n = 200000;
+    double s = 0, ss = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = rng.Poisson(mean);
+      ASSERT_GE(k, 0);
+      s += static_cast<double>(k);
+      ss += static_cast<double>(k) * static_cast<double>(k);
+    }
+    const double m = s / n, var = ss / n - m * m;
+    // 5 sigma: sd(mean) = sqrt(mean / n), sd(var) ~ mean * sqrt((2 + 1 / mean) / n).
+    EXPECT_NEAR(m, mean, 5 * std::sqrt(mean / n)) << "mean " << mean;
+    EXPECT_NEAR(var, mean, 5 * mean * std::sqrt((2 + 1 / mean) / n)) << "mean " << mean;
+  }
+  Rng rng(13, "poisson");
+  EXPECT_EQ(rng.Poisson(0), 0);
+  EXPECT_EQ(rng.Poisson(-1), 0);
 }
 
 }  // namespace

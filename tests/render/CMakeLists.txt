@@ -8,3 +8,6 @@ uavtb_add_test(render_test
   LIBS uavtb_render mujoco::mujoco opencv_core
   LABELS unit)
 target_include_directories(render_test PRIVATE ${UAVTB_SOURCE_DIR}/render/src)
+# inject_test: camera-effect injectors through their public factories; the
+# motion kernels are checked against literal fspecial('motion') values.
+uavtb_add_test(inject_test SOURCES inject_test.cc LIBS uavtb_render LABELS unit)

@@ -23,6 +23,11 @@ class Rng {
   std::int64_t UniformInt(std::int64_t lo, std::int64_t hi);  // [lo, hi] inclusive
   double Normal(double mean = 0.0, double stddev = 1.0);
   bool Bernoulli(double p);
+  // Poisson-distributed count with the given finite mean (0 for mean <= 0): Knuth's
+  // multiplication method below mean 30, else PTRS, the transformed rejection
+  // with squeeze of Hoermann (1993), "The transformed rejection method for
+  // generating Poisson random variables", Insurance: Math. and Econ. 12.
+  std::int64_t Poisson(double mean);
 
  private:
   std::array<std::uint64_t, 4> s_{};
