@@ -28,6 +28,24 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
   return spec;
 }
 
+std::unique_ptr<render::Injector> MakeInjector(const InjectorConfig& c) {
+  struct Factory {
+    std::unique_ptr<render::Injector> operator()(const render::GaussianNoiseOptions& o) const {
+      return render::CreateGaussianNoise(o);
+    }
+    std::unique_ptr<render::Injector> operator()(const render::SpeckleNoiseOptions& o) const {
+      return render::CreateSpeckleNoise(o);
+    }
+    std::unique_ptr<render::Injector> operator()(const render::PoissonNoiseOptions& o) const {
+      return render::CreatePoissonNoise(o);
+    }
+    std::unique_ptr<render::Injector> operator()(const render::MotionBlurOptions& o) const {
+      return render::CreateMotionBlur(o);
+    }
+  };
+  return std::visit(Factory{}, c.options);
+}
+
 int LabelIdOf(const sim::World& world, const std::string& name) {
   for (const auto& o : world.objects()) {
     if (o.name == name) return o.label_id;
@@ -81,6 +99,13 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
     cam.request.depth = c.depth;
     cam.request.segmentation = c.segmentation;
     cam.request.labels = true;
+    if (!c.injectors.empty()) {
+      std::vector<std::unique_ptr<render::Injector>> members;
+      for (const auto& inj : c.injectors) members.push_back(MakeInjector(inj));
+      // Member i draws from Rng(seed, "inject.<name>", "<vehicle>/<camera>").
+      cam.injectors =
+          std::make_unique<render::InjectorChain>(std::move(members), seed, cam.full_name);
+    }
     if (c.perception) {
       cam.pipeline = perception::CreateColorBlobPipeline(c.perception->color_blob);
       cam.latency = RoundLatency(c.perception->latency_ms, step);

@@ -9,6 +9,7 @@
 
 #include "uavtb/control/formation_controller.h"
 #include "uavtb/perception/pipeline.h"
+#include "uavtb/render/inject/injector.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/scenarios/scenario.h"
 #include "uavtb/scenarios/scheduler.h"
@@ -24,6 +25,7 @@ struct CameraStage {
   int schedule_id = -1;
   render::CameraModel model;
   render::RenderRequest request;
+  std::unique_ptr<render::InjectorChain> injectors;  // null when the chain is empty
   // Perception (optional).
   std::unique_ptr<perception::LeaderPipeline> pipeline;
   Tick latency = 0;

@@ -32,6 +32,7 @@ using yaml_reader::Keys;
 using yaml_reader::Map;
 using yaml_reader::Range;
 using yaml_reader::ReadFields;
+using yaml_reader::ReadFieldsInline;
 using yaml_reader::SuggestionSuffix;
 using yaml_reader::Value;
 
@@ -266,13 +267,49 @@ class Parser {
     m->Read("depth", c.depth);
     m->Read("segmentation", c.segmentation);
     if (auto injectors = m->Get("injectors")) {
-      const std::optional<std::vector<Value>> list = injectors->AsList();
-      if (list && !list->empty()) {
-        (*list)[0].Fail("injectors are not available yet; leave the list empty");
+      for (const Value& item : injectors->AsList().value_or(std::vector<Value>{})) {
+        if (doc_.failed()) break;
+        ParseInjector(item, c);
       }
     }
     if (auto block = m->Get("perception")) c.perception = ParsePerception(*block, c);
     s_.cameras.push_back(std::move(c));
+  }
+
+  // One chain entry: {type: <injector>, <its options>}. The type is checked
+  // first (with a suggestion), then the options that type accepts.
+  void ParseInjector(const Value& item, CameraConfig& camera) {
+    const std::optional<Map> any =
+        Map::Open(item, {"type", "mean", "variance", "length", "angle_deg"}, {"type"});
+    if (!any) return;
+    InjectorConfig inj;
+    inj.line = item.line();
+    any->ReadChoice("type", inj.type,
+                    {"gaussian_noise", "speckle_noise", "poisson_noise", "motion_blur"},
+                    "injector");
+    if (doc_.failed()) return;
+    Status valid;
+    if (inj.type == "gaussian_noise") {
+      render::GaussianNoiseOptions o;
+      ReadFieldsInline(item, {"type"}, kGaussianNoiseFields, o);
+      valid = o.Validate();
+      inj.options = o;
+    } else if (inj.type == "speckle_noise") {
+      render::SpeckleNoiseOptions o;
+      ReadFieldsInline(item, {"type"}, kSpeckleNoiseFields, o);
+      valid = o.Validate();
+      inj.options = o;
+    } else if (inj.type == "poisson_noise") {
+      Map::Open(item, {"type"});
+      inj.options = render::PoissonNoiseOptions{};
+    } else {
+      render::MotionBlurOptions o;
+      ReadFieldsInline(item, {"type"}, kMotionBlurFields, o);
+      valid = o.Validate();
+      inj.options = o;
+    }
+    if (!doc_.failed() && !valid.ok()) item.Fail(valid.message());
+    camera.injectors.push_back(std::move(inj));
   }
 
   PerceptionConfig ParsePerception(const Value& block, const CameraConfig& camera) {

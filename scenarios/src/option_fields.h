@@ -6,6 +6,8 @@
 
 #include "uavtb/control/formation_controller.h"
 #include "uavtb/perception/pipeline.h"
+#include "uavtb/render/inject/motion_blur.h"
+#include "uavtb/render/inject/noise.h"
 #include "uavtb/sim/autopilot.h"
 #include "uavtb/sim/wind.h"
 #include "yaml_reader.h"
@@ -18,6 +20,7 @@ using yaml_reader::AtLeast;
 using yaml_reader::Closed;
 using yaml_reader::Exclusive;
 using yaml_reader::Field;
+using yaml_reader::kAnyNumber;
 using yaml_reader::Range;
 
 inline constexpr Range kPositive = Above(0);
@@ -117,6 +120,21 @@ inline constexpr Field<FormationOptions> kLimitFields[] = {
 };
 inline constexpr Field<FormationOptions> kLostFields[] = {
     {"hold_s", &FormationOptions::lost_hold_s, kNonNegative},
+};
+
+using render::GaussianNoiseOptions;
+inline constexpr Field<GaussianNoiseOptions> kGaussianNoiseFields[] = {
+    {"mean", &GaussianNoiseOptions::mean, Closed(-1, 1)},
+    {"variance", &GaussianNoiseOptions::variance, kNonNegative},
+};
+using render::SpeckleNoiseOptions;
+inline constexpr Field<SpeckleNoiseOptions> kSpeckleNoiseFields[] = {
+    {"variance", &SpeckleNoiseOptions::variance, kNonNegative},
+};
+using render::MotionBlurOptions;
+inline constexpr Field<MotionBlurOptions> kMotionBlurFields[] = {
+    {"length", &MotionBlurOptions::length, Closed(1, 255)},
+    {"angle_deg", &MotionBlurOptions::angle_deg, kAnyNumber},
 };
 
 }  // namespace uavtb::scenarios::option_fields

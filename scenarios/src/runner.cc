@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "builder.h"
 #include "metrics.h"
@@ -116,13 +117,31 @@ class Progress {
 // into the same folder; other files there are left alone.
 void RemovePreviousOutputs(const std::filesystem::path& dir) {
   std::error_code ec;
-  for (const char* f : {"report.json", "timing.json", "timeseries.csv", "trajectories.png",
-                        "formation_error.png", "range.png"}) {
+  for (const char* f : {"report.json", "timing.json", "timeseries.csv", "injections.jsonl",
+                        "trajectories.png", "formation_error.png", "range.png"}) {
     std::filesystem::remove(dir / f, ec);
   }
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     if (entry.path().extension() == ".avi") std::filesystem::remove(entry.path(), ec);
   }
+}
+
+// One JSON line per frame: {"t_us": stamp, "camera": ..., "injectors": [{"injector": ..., "params":
+// {...}}]}.
+void AppendInjections(Tick t, const std::string& camera,
+                      const std::vector<render::InjectionRecord>& records, std::string& out) {
+  nlohmann::ordered_json line;
+  line["t_us"] = t;
+  line["camera"] = camera;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& r : records) {
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& p : r.params) params[p.name] = p.value;
+    list.push_back({{"injector", r.injector}, {"params", params}});
+  }
+  line["injectors"] = list;
+  out += line.dump();
+  out += '\n';
 }
 
 Status Internal(const Status& st) { return st.internal() ? st : Status::Internal(st.message()); }
@@ -183,6 +202,7 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   std::vector<MetricsAccumulator> metrics(run.controllers.size(),
                                           MetricsAccumulator(s.metrics_after_s));
   StageTimer timer;
+  std::string injections;  // injections.jsonl: what every injector applied to every frame
   Progress progress(opt.progress, s.duration_s);
 
   for (Tick t = 0;; t += step) {
@@ -197,6 +217,13 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         return run.renderer->Render(w, cam.full_name, cam.request, &truth);
       }();
       if (!frame.ok()) return Internal(frame.status());
+      if (cam.injectors) {
+        StageTimer::Scope scope(timer, "inject");
+        std::vector<render::InjectionRecord> records;
+        cam.injectors->Apply(frame.value(), &truth, &records);
+        AppendInjections(t, cam.full_name, records, injections);
+      }
+      // A blackout is the camera delivering black frames: after the injectors.
       const bool blacked_out = CameraBlackedOut(s, cam.full_name, t);
       if (blacked_out) frame->image.setTo(cv::Scalar::all(0));
       ++cam.frames;
@@ -341,6 +368,11 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
     }
     if (Status st = recorder.WriteCsv(result.out_dir / "timeseries.csv"); !st.ok())
       return Internal(st);
+    if (!injections.empty()) {
+      if (Status st = WriteFileAtomic(result.out_dir / "injections.jsonl", injections); !st.ok()) {
+        return Internal(st);
+      }
+    }
     if (opt.plots) {
       if (Status st = WriteRunPlots(s, recorder, result.out_dir); !st.ok()) return Internal(st);
     }

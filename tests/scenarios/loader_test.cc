@@ -675,11 +675,36 @@ TEST_F(LoaderTest, PerceptionTargetMustBeAnotherVehicle) {
             "the camera's own ('follower')");
 }
 
-TEST_F(LoaderTest, InjectorsAreNotAvailableYet) {
-  EXPECT_EQ(Error(Valid("    rate_hz: 15\n", "    rate_hz: 15\n    injectors: [{type: noise}]\n")),
-            "s.yaml:19: key 'cameras[0].injectors[0]': injectors are not available yet; leave "
-            "the list empty");
+TEST_F(LoaderTest, InjectorChainIsReadInOrderWithItsOptions) {
+  const StatusOr<Scenario> r = Load(Valid(
+      "    rate_hz: 15\n",
+      "    rate_hz: 15\n    injectors:\n      - {type: motion_blur, length: 7, angle_deg: 11}\n"
+      "      - {type: gaussian_noise, variance: 0.02}\n      - {type: poisson_noise}\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const auto& chain = r->cameras[0].injectors;
+  ASSERT_EQ(chain.size(), 3u);
+  EXPECT_EQ(chain[0].type, "motion_blur");
+  EXPECT_EQ(std::get<render::MotionBlurOptions>(chain[0].options).length, 7);
+  EXPECT_EQ(std::get<render::MotionBlurOptions>(chain[0].options).angle_deg, 11);
+  EXPECT_EQ(std::get<render::GaussianNoiseOptions>(chain[1].options).variance, 0.02);
+  EXPECT_EQ(std::get<render::GaussianNoiseOptions>(chain[1].options).mean, 0.0);
+  EXPECT_EQ(chain[2].type, "poisson_noise");
   EXPECT_TRUE(Load(Valid("    rate_hz: 15\n", "    rate_hz: 15\n    injectors: []\n")).ok());
+}
+
+TEST_F(LoaderTest, BadInjectorsNameTheirKey) {
+  EXPECT_EQ(Error(Valid("    rate_hz: 15\n",
+                        "    rate_hz: 15\n    injectors: [{type: gausian_noise}]\n")),
+            "s.yaml:19: key 'cameras[0].injectors[0].type': unknown injector 'gausian_noise' (did "
+            "you mean 'gaussian_noise'?)");
+  EXPECT_EQ(
+      Error(Valid("    rate_hz: 15\n",
+                  "    rate_hz: 15\n    injectors: [{type: gaussian_noise, variance: -1}]\n")),
+      "s.yaml:19: key 'cameras[0].injectors[0].variance': variance must be >= 0, got -1");
+  EXPECT_EQ(Error(Valid("    rate_hz: 15\n",
+                        "    rate_hz: 15\n    injectors: [{type: poisson_noise, variance: 1}]\n")),
+            "s.yaml:19: key 'cameras[0].injectors[0].variance': unknown key 'variance' (known: "
+            "type)");
 }
 
 TEST_F(LoaderTest, EventTimesAndTypes) {

@@ -89,6 +89,13 @@ TEST(ScenarioRunTest, HiddenLeaderIsLostThenReacquired) {
 TEST(ScenarioRunTest, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDiffers) {
   Scenario s = Load("leader_follower.yaml");
   s.duration_s = 8;
+  // With an injector chain, so the noise streams are covered too.
+  InjectorConfig blur, noise;
+  blur.type = "motion_blur";
+  blur.options = render::MotionBlurOptions{3, 10};
+  noise.type = "gaussian_noise";
+  noise.options = render::GaussianNoiseOptions{0, 0.0005};
+  s.cameras[0].injectors = {blur, noise};
   const auto base = std::filesystem::temp_directory_path() / "uavtb_determinism_test";
   std::filesystem::remove_all(base);
   RunOptions o;
@@ -101,12 +108,15 @@ TEST(ScenarioRunTest, SameSeedGivesByteIdenticalOutputsAndAnotherSeedDiffers) {
   o.out_dir = base / "c";
   o.seed = s.seed + 1;
   RunToEnd(s, o);
-  for (const char* f : {"report.json", "timeseries.csv"}) {
-    const std::string a = ReadFile(base / "a" / f), b = ReadFile(base / "b" / f),
-                      c = ReadFile(base / "c" / f);
+  for (const char* f : {"report.json", "timeseries.csv", "injections.jsonl"}) {
+    const std::string a = ReadFile(base / "a" / f), b = ReadFile(base / "b" / f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, b) << f << " differs between two runs with the same seed";
-    EXPECT_NE(a, c) << f << " is the same for another seed";
+  }
+  // The noise (and the wind) differ with the seed; the chain's fixed options do not.
+  for (const char* f : {"report.json", "timeseries.csv"}) {
+    EXPECT_NE(ReadFile(base / "a" / f), ReadFile(base / "c" / f))
+        << f << " is the same for another seed";
   }
   std::filesystem::remove_all(base);
 }

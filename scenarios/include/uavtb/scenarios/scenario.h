@@ -6,11 +6,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "uavtb/control/formation_controller.h"
 #include "uavtb/core/types.h"
 #include "uavtb/perception/pipeline.h"
+#include "uavtb/render/inject/motion_blur.h"
+#include "uavtb/render/inject/noise.h"
 #include "uavtb/sim/autopilot.h"
 #include "uavtb/sim/world.h"
 
@@ -34,10 +37,13 @@ struct PerceptionConfig {
   perception::ColorBlobPipelineOptions color_blob;
 };
 
-// Injector chain entries: filled by the camera-effects work; kept as raw
-// (type, parameters) so scenarios can already list them.
+// One entry of a camera's injector chain (docs/injectors.md): its type and
+// options, applied in list order to every frame of the camera.
 struct InjectorConfig {
-  std::string type;
+  std::string type;  // gaussian_noise | speckle_noise | poisson_noise | motion_blur
+  std::variant<render::GaussianNoiseOptions, render::SpeckleNoiseOptions,
+               render::PoissonNoiseOptions, render::MotionBlurOptions>
+      options;
   int line = 0;
 };
 
