@@ -1,6 +1,14 @@
 #include "uavtb/core/status.h"
 
+#include <cstdio>
+
 namespace uavtb {
+
+std::string FormatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 std::string InputErrorMessage(const std::string& file, int line, const std::string& key,
                               const std::string& what) {

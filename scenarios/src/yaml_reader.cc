@@ -63,12 +63,6 @@ std::optional<std::string> Range::Violated(double v) const {
   return std::nullopt;
 }
 
-std::string FormatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 std::optional<std::string> Suggest(std::string_view word, const Keys& candidates) {
   const std::size_t limit = word.size() >= 6 ? 2 : 1;
   std::optional<std::string> best;

@@ -63,7 +63,7 @@ constexpr Range Exclusive(double lo, double hi) { return {lo, hi, true, true}; }
 constexpr Range AboveUpTo(double lo, double hi) { return {lo, hi, true, false}; }
 
 // "12", "0.002", "1e+06": six significant digits, for bounds in messages.
-std::string FormatNumber(double v);
+using uavtb::FormatNumber;  // core/status.h
 
 // The closest candidate by edit distance (transpositions count one), if it is
 // close enough to be what was meant.

@@ -4,17 +4,10 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 #include <string>
 
 namespace uavtb::render {
 namespace {
-
-std::string Str(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 class MotionBlur final : public Injector {
  public:
@@ -50,7 +43,7 @@ Status MotionBlurOptions::Validate() const {
     return Status::Error("motion_blur: length must be >= 1, got " + std::to_string(length));
   }
   if (!std::isfinite(angle_deg)) {
-    return Status::Error("motion_blur: angle_deg must be finite, got " + Str(angle_deg));
+    return Status::Error("motion_blur: angle_deg must be finite, got " + FormatNumber(angle_deg));
   }
   return Status::Ok();
 }

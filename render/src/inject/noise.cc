@@ -2,25 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 namespace uavtb::render {
 namespace {
 
-// "-1", "0.01": the value as written in a scenario, not std::to_string's "-1.000000".
-std::string Str(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 Status CheckVariance(const char* injector, double variance) {
   if (!std::isfinite(variance)) {
-    return Status::Error(std::string(injector) + ": variance must be finite, got " + Str(variance));
+    return Status::Error(std::string(injector) + ": variance must be finite, got " +
+                         FormatNumber(variance));
   }
   if (variance < 0) {
-    return Status::Error(std::string(injector) + ": variance must be >= 0, got " + Str(variance));
+    return Status::Error(std::string(injector) + ": variance must be >= 0, got " +
+                         FormatNumber(variance));
   }
   return Status::Ok();
 }
@@ -103,7 +97,7 @@ class PoissonNoise final : public Injector {
 
 Status GaussianNoiseOptions::Validate() const {
   if (!std::isfinite(mean))
-    return Status::Error("gaussian_noise: mean must be finite, got " + Str(mean));
+    return Status::Error("gaussian_noise: mean must be finite, got " + FormatNumber(mean));
   return CheckVariance("gaussian_noise", variance);
 }
 

@@ -51,6 +51,10 @@ class StatusOr {
   std::variant<T, Status> v_;
 };
 
+// A number as a person wrote it in a message ("-1", "0.01", "1e-06"): %.6g,
+// not std::to_string's "-1.000000".
+std::string FormatNumber(double v);
+
 // Formats the one message an input error gets: "file:line: key 'k': what".
 std::string InputErrorMessage(const std::string& file, int line, const std::string& key,
                               const std::string& what);
