@@ -1,0 +1,1 @@
+# Single-node Slurm test of the deploy/slurm scripts (label slurm).
