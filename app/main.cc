@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "datagen_cli.h"
 #include "uavtb/perception/metrics/mot_metrics.h"
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/scenarios/regress.h"
@@ -240,6 +241,8 @@ int main(int argc, char** argv) {
   eval->add_option("--iou", eval_iou, "IoU a match needs (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
 
+  const uavtb::app::DatagenCli datagen(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -274,6 +277,7 @@ int main(int argc, char** argv) {
       regress_options.progress = !quiet && ::isatty(STDERR_FILENO);
       return RunRegress(regress_options);
     }
+    if (datagen.Selected()) return datagen.Run(quiet);
     if (*eval) return RunEval(eval_gt, eval_pred, eval_iou);
     if (*tune) {
       if (tune->count("--jobs") == 0) {

@@ -10,6 +10,10 @@ add_custom_command(
 add_library(uavtb_scenarios
   ${UAVTB_DEFAULT_SCENARIO_CC}
   src/chain_file.cc
+  src/datagen.cc
+  src/datagen_dataset.cc
+  src/datagen_sequence.cc
+  src/datagen_spec.cc
   src/gallery.cc
   src/injector_registry.cc
   src/loader.cc
@@ -27,7 +31,8 @@ add_library(uavtb_scenarios
   src/video.cc)
 target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}"
+                                           UAVTB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(uavtb_scenarios
   PUBLIC uavtb_control uavtb_render uavtb_sim
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT opencv_imgproc opencv_imgcodecs opencv_videoio

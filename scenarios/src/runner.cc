@@ -204,6 +204,16 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   StageTimer timer;
   std::string injections;  // injections.jsonl: what every injector applied to every frame
   Progress progress(opt.progress, s.duration_s);
+  int capture_camera = -1;
+  for (size_t i = 0; i < run.cameras.size(); ++i) {
+    if (opt.on_frame && run.cameras[i].full_name == opt.capture_camera) {
+      capture_camera = static_cast<int>(i);
+    }
+  }
+  if (opt.on_frame && capture_camera < 0) {
+    return Status::Error("no camera " + opt.capture_camera + " to capture");
+  }
+  bool stop = false;
 
   for (Tick t = 0;; t += step) {
     ApplyEvents(s, t, run);
@@ -212,6 +222,7 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       CameraStage& cam = run.cameras[ci];
       if (!run.scheduler->Due(cam.schedule_id, t)) continue;
       render::GroundTruth truth;
+      std::vector<render::InjectionRecord> records;
       StatusOr<render::Frame> frame = [&] {
         StageTimer::Scope scope(timer, "render");
         return run.renderer->Render(w, cam.full_name, cam.request, &truth);
@@ -219,7 +230,6 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       if (!frame.ok()) return Internal(frame.status());
       if (cam.injectors) {
         StageTimer::Scope scope(timer, "inject");
-        std::vector<render::InjectionRecord> records;
         if (Status st =
                 cam.injectors->Apply(frame.value(), &truth, &records, cam.subframes.get());
             !st.ok()) {
@@ -230,6 +240,11 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       // A blackout is the camera delivering black frames: after the injectors.
       const bool blacked_out = CameraBlackedOut(s, cam.full_name, t);
       if (blacked_out) frame->image.setTo(cv::Scalar::all(0));
+      if (static_cast<int>(ci) == capture_camera) {
+        if (Status st = opt.on_frame({t, &frame.value(), &truth, &records}, stop); !st.ok()) {
+          return st;
+        }
+      }
       ++cam.frames;
       if (!frame->valid) ++cam.frames_dropped;
       const render::ObjectLabel* target = FindLabel(truth, cam.target_label_id);
@@ -342,7 +357,7 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       recorder.Add(std::move(row));
     }
 
-    if (t >= end) break;
+    if (t >= end || stop) break;
     {
       StageTimer::Scope scope(timer, "autopilot");
       const double dt = ToSeconds(step);

@@ -4,14 +4,27 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "uavtb/core/status.h"
+#include "uavtb/render/frame.h"
+#include "uavtb/render/inject/injector.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
+
+// One frame of the capture camera as perception receives it (after the
+// injectors and any blackout), with its ground truth: what `uavtb datagen`
+// writes out.
+struct CapturedFrame {
+  Tick t = 0;
+  const render::Frame* frame = nullptr;
+  const render::GroundTruth* truth = nullptr;
+  const std::vector<render::InjectionRecord>* injections = nullptr;
+};
 
 struct RunOptions {
   std::filesystem::path out_dir;      // empty: out/<scenario name>
@@ -20,6 +33,10 @@ struct RunOptions {
   bool plots = true;
   bool write_outputs = true;  // false: compute metrics only (tests)
   bool progress = false;      // progress bar with ETA on stderr
+  // Called for every frame of camera `capture_camera` ("<vehicle>/<camera>");
+  // setting `stop` ends the run after this tick. An error aborts the run.
+  std::string capture_camera;
+  std::function<Status(const CapturedFrame&, bool& stop)> on_frame;
 };
 
 struct MetricValue {

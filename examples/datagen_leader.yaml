@@ -1,0 +1,31 @@
+# A small labelled dataset of the leader seen from the follower's nose camera
+# (docs/datagen.md): 2 sequences x 100 frames at 640 x 480, each sequence with
+# its own formation offset, leader speed, livery, camera pitch and field of
+# view, and a randomly drawn sensor chain.
+#   uavtb datagen examples/datagen_leader.yaml --out out/datagen_leader
+name: datagen_leader
+scenario: ../scenarios/leader_follower_short.yaml
+seed: 1
+sequences: 2
+frames_per_sequence: 100
+camera: follower/nose
+frame_rate_hz: 10
+warmup_s: 2
+images: {format: png}
+depth: true
+masks: true
+segmentation: rle
+labels:
+  min_visible_fraction: 0.05
+  min_box_px: 2
+  difficult_visible_fraction: 0.5
+  difficult_box_px: 12
+randomize:
+  livery: {vehicle: leader, min: [0.5, 0.1, 0.0], max: [1.0, 0.5, 0.1]}
+  offset: {x: [-30, -10], y: [-6, 6], z: [-3, 3]}
+  speed: [4, 8]
+  camera: {fovy_deg: [50, 70], pitch_deg: [-2, 6]}
+  injectors:
+    - {type: gaussian_noise, variance: {uniform: [0.0005, 0.004]}, probability: 0.5}
+    - {type: motion_blur, length: {integer: [3, 9]}, angle_deg: {uniform: [0, 180]}, probability: 0.3}
+    - {type: jpeg, quality: {integer: [40, 90]}, probability: 0.5}
