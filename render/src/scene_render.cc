@@ -148,11 +148,16 @@ Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vecto
   timings->scene_ms = scene_time.ms();
   timings->drawn_geoms = scn_.ngeom;
 
+  // With a segmentation the depth is read from its single-sample pass, so
+  // that depth and object ids agree on every pixel (the image pass's
+  // multisample resolve keeps one sample per pixel, not the pixel centre:
+  // at object edges it can hold the background's depth).
   cv::Mat* depth_m = want_depth ? &truth->depth_m : nullptr;
+  cv::Mat* image_pass_depth = want_segmentation ? nullptr : depth_m;
   if (request.ir) {
-    RenderInfrared(view, *request.ir, image, depth_m, timings);
+    RenderInfrared(view, *request.ir, image, image_pass_depth, timings);
   } else {
-    RenderColor(view, image, depth_m, timings);
+    RenderColor(view, image, image_pass_depth, timings);
   }
   if (truth == nullptr) return Status::Ok();
   if (!want_depth) truth->depth_m.release();
@@ -160,7 +165,8 @@ Status SceneRenderer::Render(mjData* d, const CameraView& view, const std::vecto
   if (!want_segmentation) truth->object_id.release();
   if (want_segmentation || want_labels) {
     SaveScene();
-    RenderSegmentation(view, want_segmentation ? &truth->object_id : nullptr, timings);
+    RenderSegmentation(view, want_segmentation ? &truth->object_id : nullptr,
+                       want_segmentation ? depth_m : nullptr, timings);
     if (want_labels) MakeLabels(d, view, visible, request.visibility, truth, timings);
     RestoreScene();
   }
@@ -338,7 +344,7 @@ cv::Rect SceneRenderer::GeomBounds(const mjvGeom& geom, const CameraView& view) 
 }
 
 void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_id,
-                                       RenderTimings* timings) {
+                                       cv::Mat* depth_m, RenderTimings* timings) {
   Stopwatch segmentation_time;
   std::fill(stats_.begin(), stats_.end(), PixelStats{});
   cv::Rect rect(0, 0, view.width, view.height);
@@ -377,8 +383,10 @@ void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_i
   Draw(view, /*segmentation=*/true, timings);
   // OpenGL rows count from the bottom.
   const mjrRect gl_rect{rect.x, view.height - rect.y - rect.height, rect.width, rect.height};
-  Read(gl_rect, /*segmentation=*/true, seg_.data(), nullptr, timings);
+  Read(gl_rect, /*segmentation=*/true, seg_.data(), depth_m != nullptr ? depth_.data() : nullptr,
+       timings);
   DecodeSegmentation(seg_.data(), rect, label_of_color_, object_id, &stats_);
+  if (depth_m != nullptr) ConvertDepth(view, depth_m, timings);
   RestoreScene();
   timings->segmentation_ms = segmentation_time.ms();
 }

@@ -125,13 +125,14 @@ class SceneRenderer {
   // read-back into counts and the AGC's 8-bit image.
   void RenderInfrared(const CameraView& view, const IrOptions& options, cv::Mat* image,
                       cv::Mat* depth_m, RenderTimings* timings);
-  // Depth read-back of the last image pass to metres.
+  // Depth read-back of the last full-frame pass to metres.
   void ConvertDepth(const CameraView& view, cv::Mat* depth_m, RenderTimings* timings);
-  // Fills stats_ and, when object_id is given, the whole image's labels.
-  // Without object_id only the image rectangle labelled objects can cover is
-  // drawn (geoms that cannot reach it left out) and read back. Needs the
-  // scene saved (SaveScene).
-  void RenderSegmentation(const CameraView& view, cv::Mat* object_id, RenderTimings* timings);
+  // Fills stats_ and, when object_id is given, the whole image's labels (and
+  // depth_m, when given, from the same pass). Without object_id only the
+  // image rectangle labelled objects can cover is drawn (geoms that cannot
+  // reach it left out) and read back. Needs the scene saved (SaveScene).
+  void RenderSegmentation(const CameraView& view, cv::Mat* object_id, cv::Mat* depth_m,
+                          RenderTimings* timings);
   // Pixels object `index` covers with every other geom removed from the
   // scene; needs the scene saved (labels.cc).
   int CountUnoccluded(const CameraView& view, int index, RenderTimings* timings);

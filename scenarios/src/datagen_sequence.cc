@@ -114,7 +114,6 @@ StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed,
     const double speed = Draw(rng, r.speed);
     drawn["speed_mps"] = Round(speed);
     for (auto& v : s.vehicles) {
-      if (v.name == capture_vehicle) continue;
       for (auto& w : v.path) w.speed_mps = speed;
     }
   }

@@ -285,8 +285,15 @@ class SpecParser {
           item.Fail(error);
           return;
         }
+        // The drawn copy has no source marks: its problem is reported at the entry's line.
+        Document scratch(doc_.file());
         InjectorConfig config;
-        ParseInjector(Value(doc_, drawn, item.path(), item.line()), config);
+        ParseInjector(Value(scratch, drawn, item.path(), item.line()), config);
+        if (scratch.failed()) {
+          doc_.Fail(item.line(), scratch.first_key(),
+                    scratch.first_what() + (high ? " (the high end of its ranges)"
+                                                 : " (the low end of its ranges)"));
+        }
       }
       spec_.randomize.injectors.push_back(std::move(t));
     }

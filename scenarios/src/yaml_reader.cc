@@ -54,6 +54,8 @@ bool IsQuoted(const YAML::Node& node) { return node.Tag() == "!"; }
 
 void Document::Fail(int line, const std::string& key, const std::string& what) {
   if (failed()) return;
+  first_key_ = key;
+  first_what_ = what;
   status_ = Status::Error(InputErrorMessage(file_, line, key, what));
 }
 

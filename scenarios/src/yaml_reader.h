@@ -41,10 +41,15 @@ class Document {
   void Fail(int line, const std::string& key, const std::string& what);
   bool failed() const { return !status_.ok(); }
   const Status& status() const { return status_; }
+  // The key and the reason of the first failure, unformatted (to re-report
+  // a problem found in a derived node, e.g. a drawn copy, at its source line).
+  const std::string& first_key() const { return first_key_; }
+  const std::string& first_what() const { return first_what_; }
 
  private:
   std::string file_;
   Status status_;
+  std::string first_key_, first_what_;
 };
 
 // Bounds on a number; the message names the bound that is violated

@@ -89,6 +89,28 @@ TEST_F(RendererTest, LeaderIsLabelledAheadOfTheFollower) {
   EXPECT_EQ(cv::countNonZero(truth.object_id == leader->label_id), leader->visible_px);
 }
 
+// Depth is metres along the optical axis: on the leader its front face, on
+// the ground below the level camera h fy / (v - cy) for a 30 m high camera.
+TEST_F(RendererTest, DepthMatchesTheGeometry) {
+  RenderRequest request;
+  request.depth = request.segmentation = true;
+  GroundTruth truth;
+  StatusOr<Frame> frame = renderer_->Render(*world_, "follower/nose", request, &truth);
+  ASSERT_TRUE(frame.ok()) << frame.status().message();
+  const ObjectLabel* leader = Find(truth, "leader");
+  ASSERT_NE(leader, nullptr);
+  const cv::Mat on_leader = truth.object_id == leader->label_id;
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(truth.depth_m, &lo, &hi, nullptr, nullptr, on_leader);
+  EXPECT_GT(lo, leader->p_cam_obj.z() - 0.4);
+  EXPECT_LT(hi, leader->p_cam_obj.z() + 0.4);
+  const CameraModel& cam = frame->camera_model;
+  for (int v : {200, 220, 239}) {
+    const double expected = 30.0 * cam.fy() / (v - cam.cy());
+    EXPECT_NEAR(truth.depth_m.at<float>(v, 40), expected, 0.01 * expected) << v;
+  }
+}
+
 TEST_F(RendererTest, CameraModelMatchesTheMount) {
   StatusOr<CameraModel> model = renderer_->Model(*world_, "follower/nose");
   ASSERT_TRUE(model.ok()) << model.status().message();

@@ -15,3 +15,6 @@ add_test(NAME regress_fast
   COMMAND uavtb regress ${UAVTB_SOURCE_DIR}/scenarios --tag fast --no-video -j 2
           --out ${CMAKE_BINARY_DIR}/regress_fast)
 set_tests_properties(regress_fast PROPERTIES LABELS scenario)
+# Labelled datasets: formats, manifest, shards and merge, resume.
+uavtb_add_test(datagen_test SOURCES datagen_test.cc
+  LIBS uavtb_scenarios opencv_imgcodecs nlohmann_json::nlohmann_json LABELS scenario)

@@ -60,7 +60,7 @@ struct DatagenRandomization {
   Vec3 livery_min = Vec3::Zero(), livery_max = Vec3::Ones();
   // The formation offset of the capture camera's vehicle (leader frame), per axis.
   DrawRange offset[3];
-  DrawRange speed;  // every waypoint speed of the other vehicles' paths
+  DrawRange speed;  // every waypoint speed of every path (the capture vehicle's path too)
   DrawRange sun_elevation_deg, sun_azimuth_deg, sun_intensity;
   DrawRange fovy_deg, camera_pitch_deg;
   std::vector<InjectorTemplate> injectors;
