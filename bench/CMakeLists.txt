@@ -23,3 +23,8 @@ add_executable(bench_stabilize bench_stabilize.cc)
 target_link_libraries(bench_stabilize PRIVATE uavtb_perception opencv_imgproc benchmark::benchmark
                                       uavtb_warnings)
 target_compile_definitions(bench_stabilize PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+add_executable(bench_leader bench_leader.cc)
+target_link_libraries(bench_leader PRIVATE uavtb_perception opencv_imgproc benchmark::benchmark
+                                   uavtb_warnings)
+target_compile_definitions(bench_leader PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

@@ -12,3 +12,10 @@ uavtb_add_test(stabilize_test SOURCES stabilize_test.cc bgsub_test.cc
 # with published values (tests/data/mot).
 uavtb_add_test(mot_metrics_test SOURCES mot_metrics_test.cc LIBS uavtb_perception LABELS unit)
 target_include_directories(mot_metrics_test PRIVATE ${UAVTB_SOURCE_DIR}/perception/src)
+# Leader identification (moment vectors, SIFT/ASIFT), mean shift tracking and
+# the pose look-up table, on synthetic silhouettes and textures.
+uavtb_add_test(leader_test
+  SOURCES leader_shapes.cc moment_identifier_test.cc feature_identifier_test.cc
+          mean_shift_tracker_test.cc pose_table_test.cc
+  LIBS uavtb_perception opencv_imgproc
+  LABELS unit)
