@@ -17,6 +17,7 @@ add_library(uavtb_scenarios
   src/gallery.cc
   src/injector_registry.cc
   src/loader.cc
+  src/loader_airframe.cc
   src/yaml_reader.cc
   src/builder.cc
   src/scheduler.cc

@@ -14,6 +14,10 @@
     {{rotor_radius}}   QuadrotorParams::rotor_radius_m
     {{thrust_max}} {{motor_tau}} {{k}}   rotor limits, lag and yaw coefficient
     {{cameras}}        <camera> elements of the vehicle's CameraMounts
+    {{airframe}}       the body of the vehicle's airframe (VehicleSpec::airframe), else empty
+    {{collision_group}}   geom group of the colliding geoms: 0, or 3 (not drawn) with an airframe
+    {{visual_begin}} ... {{visual_end}}   around what an airframe replaces (the
+                       visual-only geoms and their temperatures); dropped with an airframe
 
   Body frame: x forward, y left, z up; origin at the centre of mass. Rotors
   0..3 are front-left, rear-left, rear-right, front-right (quadrotor.h). The
@@ -43,9 +47,11 @@
     <numeric name="ir:{{name}}/shell" data="298"/>    <!-- canopy -->
     <numeric name="ir:{{name}}/metal" data="335"/>    <!-- motors -->
     <numeric name="ir:{{name}}/livery" data="300"/>   <!-- arms, rotor discs -->
+    {{visual_begin}}
     <numeric name="ir:geom:{{name}}/battery" data="315"/>  <!-- metal, but cooler than the motors -->
     <numeric name="ir:geom:{{name}}/light_port" data="310"/>  <!-- LEDs -->
     <numeric name="ir:geom:{{name}}/light_starboard" data="310"/>
+    {{visual_end}}
   </custom>
 
   <worldbody>
@@ -54,7 +60,9 @@
       <inertial pos="0 0 0" mass="{{mass}}" diaginertia="{{inertia}}"/>
 
       <!-- Central body: dark frame box, white canopy, battery underneath. -->
-      <geom name="{{name}}/hull" type="box" size="0.09 0.06 0.03" material="{{name}}/frame"/>
+      <geom name="{{name}}/hull" type="box" size="0.09 0.06 0.03" material="{{name}}/frame"
+            group="{{collision_group}}"/>
+      {{visual_begin}}
       <geom name="{{name}}/canopy" type="ellipsoid" size="0.075 0.05 0.03" pos="0.005 0 0.03"
             material="{{name}}/shell" contype="0" conaffinity="0"/>
       <geom name="{{name}}/battery" type="box" size="0.07 0.035 0.018" pos="0 0 -0.045"
@@ -100,10 +108,11 @@
             material="{{name}}/frame" contype="0" conaffinity="0"/>
       <geom name="{{name}}/strut3" type="capsule" size="0.007" fromto="0.06 -0.05 -0.03 0.08 -0.11 -0.16"
             material="{{name}}/frame" contype="0" conaffinity="0"/>
+      {{visual_end}}
       <geom name="{{name}}/skid_left" type="capsule" size="0.009" fromto="0.14 0.11 -0.16 -0.14 0.11 -0.16"
-            material="{{name}}/frame"/>
+            material="{{name}}/frame" group="{{collision_group}}"/>
       <geom name="{{name}}/skid_right" type="capsule" size="0.009" fromto="0.14 -0.11 -0.16 -0.14 -0.11 -0.16"
-            material="{{name}}/frame"/>
+            material="{{name}}/frame" group="{{collision_group}}"/>
 
       <!-- Thrust application points at the rotor hubs (invisible: group 4, alpha 0). -->
       <site name="{{name}}/thrust0" pos="{{rx}} {{ry}} 0.045" size="0.01" group="4" rgba="0 0 0 0"/>
@@ -111,6 +120,7 @@
       <site name="{{name}}/thrust2" pos="-{{rx}} -{{ry}} 0.045" size="0.01" group="4" rgba="0 0 0 0"/>
       <site name="{{name}}/thrust3" pos="{{rx}} -{{ry}} 0.045" size="0.01" group="4" rgba="0 0 0 0"/>
 
+      {{airframe}}
       {{cameras}}
     </body>
   </worldbody>

@@ -24,11 +24,15 @@ StatusOr<ResolvedCamera> Resolve(const sim::World& world, const std::string& cam
   }
   const std::string vehicle = camera.substr(0, slash);
   const std::string name = camera.substr(slash + 1);
-  const int v = world.VehicleIndex(vehicle);
-  if (v < 0) return Status::Error("render: camera '" + camera + "': no vehicle '" + vehicle + "'");
+  // "world/<name>": a camera fixed in the world (sim::WorldSpec::world_cameras).
+  const bool fixed = vehicle == sim::kWorldCameraOwner;
+  const int v = fixed ? -1 : world.VehicleIndex(vehicle);
+  if (!fixed && v < 0) {
+    return Status::Error("render: camera '" + camera + "': no vehicle '" + vehicle + "'");
+  }
 
   ResolvedCamera resolved;
-  for (const sim::CameraMount& mount : world.vehicle_spec(v).cameras) {
+  for (const sim::CameraMount& mount : fixed ? world.world_cameras() : world.vehicle_spec(v).cameras) {
     if (mount.name == name) resolved.mount = &mount;
   }
   resolved.view.cam_id = world.CameraId(vehicle, name);

@@ -19,6 +19,7 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
     vs.start_pos = v.start_pos;
     vs.start_yaw_rad = DegToRad(v.start_yaw_deg);
     vs.livery_rgb = v.livery_rgb;
+    vs.airframe = v.airframe;
     for (const auto& c : s.cameras) {
       if (c.vehicle == v.name) vs.cameras.push_back(c.mount);
     }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "injector_registry.h"
+#include "loader_airframe.h"
 #include "option_fields.h"
 #include "yaml_reader.h"
 
@@ -187,12 +188,14 @@ class Parser {
   }
 
   void ParseVehicle(const Value& item) {
-    const std::optional<Map> m = Map::Open(
-        item, {"name", "type", "start", "livery", "autopilot", "path"}, {"name", "start"});
+    const std::optional<Map> m =
+        Map::Open(item, {"name", "type", "start", "livery", "airframe", "autopilot", "path"},
+                  {"name", "start"});
     if (!m) return;
     VehicleConfig v;
     v.line = item.line();
     m->ReadName("name", v.name);
+    RejectReservedName(*m->Get("name"), v.name);
     if (const VehicleConfig* first = FindVehicle(v.name)) {
       m->Get("name")->Fail("duplicate vehicle name '" + v.name + "' (first at " +
                            LineRef(first->line) + ")");
@@ -205,6 +208,7 @@ class Parser {
       start->Read("yaw_deg", v.start_yaw_deg, Closed(-360, 360));
     }
     m->Read("livery", v.livery_rgb, kUnit);
+    v.airframe = ReadAirframeSkin(*m);
     ReadFields(*m, "autopilot", kAutopilotFields, v.autopilot);
     CheckOptions(*m, "autopilot", v.autopilot.Validate());
     if (auto path = m->Get("path")) v.path = ParsePath(*path);
@@ -213,10 +217,11 @@ class Parser {
 
   void ParseActor(const Value& item) {
     const std::optional<Map> m =
-        Map::Open(item, {"name", "shape", "size", "rgb", "path"}, {"name", "path"});
+        Map::Open(item, {"name", "shape", "size", "rgb", "airframe", "path"}, {"name", "path"});
     if (!m) return;
     sim::ActorSpec a;
     m->ReadName("name", a.name);
+    RejectReservedName(*m->Get("name"), a.name);
     const bool taken = FindVehicle(a.name) != nullptr ||
                        std::any_of(s_.actors.begin(), s_.actors.end(),
                                    [&](const sim::ActorSpec& b) { return b.name == a.name; });
@@ -227,11 +232,18 @@ class Parser {
     m->ReadChoice("shape", a.shape, {"box", "sphere", "cylinder", "capsule"}, "actor shape");
     m->Read("size", a.size, kPositive);
     m->Read("rgb", a.rgb, kUnit);
+    a.airframe = ReadAirframeSkin(*m);
+    for (const char* key : {"shape", "size"}) {
+      if (a.airframe && m->Has(key) && !doc_.failed()) {
+        m->Get(key)->Fail(std::string(key) + " does not apply to an actor with an airframe");
+      }
+    }
     const Value path = *m->Get("path");
     const std::optional<std::vector<Value>> points = path.AsList();
     if (points && points->empty()) path.Fail("path must list at least one point");
     for (const Value& point : points.value_or(std::vector<Value>{})) {
-      const std::optional<Map> p = Map::Open(point, {"t", "position"}, {"t", "position"});
+      const std::optional<Map> p =
+          Map::Open(point, {"t", "position", "rpy_deg"}, {"t", "position"});
       if (!p) return;
       double t = 0;
       p->Read("t", t);
@@ -244,6 +256,7 @@ class Parser {
       }
       Vec3 pos = Vec3::Zero();
       p->Read("position", pos);
+      ReadPathOrientation(*p, a.times_s.size(), a);
       a.times_s.push_back(t);
       a.positions.push_back(pos);
     }

@@ -303,6 +303,7 @@ Status AirframeParams::Validate() const {
       {"engine_radius_m", engine_radius_m},
       {"engine_length_m", engine_length_m},
       {"gear_height_m", gear_height_m},
+      {"scale", scale},
   };
   for (const auto& [key, v] : numbers) c.Require(std::isfinite(v), key, "finite", FormatNumber(v));
   const std::pair<const char*, double> temperatures[] = {{"thermal.body_k", thermal.body_k},
@@ -312,6 +313,7 @@ Status AirframeParams::Validate() const {
   for (const auto& [key, v] : temperatures) {
     c.Require(std::isfinite(v) && v > 0.0, key, "a finite temperature > 0 K", FormatNumber(v));
   }
+  c.Positive("scale", scale);
   if (!c.ok()) return c.status();
   if (IsMultirotor(family)) {
     CheckMultirotor(*this, c);

@@ -781,7 +781,12 @@ std::vector<Geom> BuildGeoms(const AirframeParams& p) {
     BuildWinged(p, b);
   }
   b.Centre();
-  return b.geoms();
+  std::vector<Geom> geoms = b.geoms();
+  for (Geom& g : geoms) {  // about the box centre, so the box stays centred
+    g.pos *= p.scale;
+    g.size *= p.scale;
+  }
+  return geoms;
 }
 
 std::string GeomXml(const Geom& g, const std::string& prefix) {
@@ -942,9 +947,7 @@ AirframeSize MultirotorSize(const AirframeParams& p) {
   return {x.size(), y.size()};
 }
 
-}  // namespace
-
-AirframeSize AirframeNominalSize(const AirframeParams& params) {
+AirframeSize UnscaledSize(const AirframeParams& params) {
   if (IsMultirotor(params.family)) return MultirotorSize(params);
   if (params.family == AirframeFamily::kAirship) {
     return {params.fuselage_length_m,
@@ -953,6 +956,23 @@ AirframeSize AirframeNominalSize(const AirframeParams& params) {
   }
   if (IsWinged(params.family)) return WingedSize(params);
   return RotorcraftSize(params);
+}
+
+}  // namespace
+
+AirframeSize AirframeNominalSize(const AirframeParams& params) {
+  const AirframeSize size = UnscaledSize(params);
+  return {params.scale * size.length_m, params.scale * size.span_m};
+}
+
+Vec3 AirframeExtent(const AirframeParams& params) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Geom& g : BuildGeoms(params)) {
+    const Vec3 h = HalfExtent(g);
+    lo = lo.cwiseMin(g.pos - h);
+    hi = hi.cwiseMax(g.pos + h);
+  }
+  return hi - lo;
 }
 
 // ---------------------------------------------------------------------------

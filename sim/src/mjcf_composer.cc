@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
+
+#include "uavtb/sim/airframes.h"
 
 namespace uavtb::sim::internal {
 namespace {
@@ -48,24 +51,58 @@ bool IsValidName(const std::string& name) {
   });
 }
 
+// `where` names the object: "vehicle 'leader'", "actor 'target'".
+Status ValidateSkin(const std::optional<AirframeSkin>& skin, const std::string& where) {
+  if (!skin) return Status::Ok();
+  if (FindAirframe(skin->class_name) == nullptr) {
+    return Status::Error(where + ": unknown airframe class '" + skin->class_name + "'");
+  }
+  if (!(std::isfinite(skin->size_m) && skin->size_m >= 0.0)) {
+    return Status::Error(where + ": airframe size_m must be >= 0 (0: native size)");
+  }
+  return Status::Ok();
+}
+
 Status ValidateActor(const ActorSpec& a) {
   static const std::set<std::string> kShapes = {"box", "sphere", "cylinder", "capsule"};
+  const std::string where = "actor '" + a.name + "'";
+  if (Status s = ValidateSkin(a.airframe, where); !s.ok()) return s;
   if (!kShapes.count(a.shape)) {
-    return Status::Error("actor '" + a.name + "': unknown shape '" + a.shape +
+    return Status::Error(where + ": unknown shape '" + a.shape +
                          "' (box | sphere | cylinder | capsule)");
   }
   const int used = a.shape == "box" ? 3 : a.shape == "sphere" ? 1 : 2;  // see ActorXml
-  if (a.size.head(used).minCoeff() <= 0.0) {
-    return Status::Error("actor '" + a.name + "': size must be > 0");
+  if (!a.airframe && a.size.head(used).minCoeff() <= 0.0) {
+    return Status::Error(where + ": size must be > 0");
   }
   if (a.times_s.empty() || a.times_s.size() != a.positions.size()) {
-    return Status::Error("actor '" + a.name +
-                         "': times_s and positions must be non-empty and of equal length");
+    return Status::Error(where + ": times_s and positions must be non-empty and of equal length");
   }
-  if (a.times_s[0] != 0.0) return Status::Error("actor '" + a.name + "': times_s[0] must be 0");
+  if (a.times_s[0] != 0.0) return Status::Error(where + ": times_s[0] must be 0");
   for (size_t i = 1; i < a.times_s.size(); ++i) {
     if (!(a.times_s[i] > a.times_s[i - 1])) {
-      return Status::Error("actor '" + a.name + "': times_s must be strictly increasing");
+      return Status::Error(where + ": times_s must be strictly increasing");
+    }
+  }
+  if (!a.rpy_deg.empty() && a.rpy_deg.size() != a.times_s.size()) {
+    return Status::Error(where + ": rpy_deg must be empty or have one entry per path point");
+  }
+  for (const Vec3& rpy : a.rpy_deg) {
+    if (!rpy.allFinite()) return Status::Error(where + ": rpy_deg must be finite");
+  }
+  return Status::Ok();
+}
+
+// `owner` starts the messages: "vehicle 'follower', camera", "world camera".
+Status ValidateCameras(const std::vector<CameraMount>& mounts, const std::string& owner) {
+  std::set<std::string> names;
+  for (const CameraMount& c : mounts) {
+    const std::string where = owner + " '" + c.name + "': ";
+    if (!IsValidName(c.name)) return Status::Error(where + "name must be [A-Za-z0-9_.-]+");
+    if (!names.insert(c.name).second) return Status::Error(where + "duplicate name");
+    if (c.width <= 0 || c.height <= 0) return Status::Error(where + "width/height must be > 0");
+    if (!(c.fovy_deg > 0.0 && c.fovy_deg < 180.0)) {
+      return Status::Error(where + "fovy_deg must be in (0, 180)");
     }
   }
   return Status::Ok();
@@ -75,16 +112,8 @@ Status ValidateVehicle(const VehicleSpec& v) {
   if (v.type != "quadrotor") {
     return Status::Error("vehicle '" + v.name + "': unknown type '" + v.type + "' (quadrotor)");
   }
-  std::set<std::string> cameras;
-  for (const CameraMount& c : v.cameras) {
-    const std::string where = "vehicle '" + v.name + "', camera '" + c.name + "': ";
-    if (!IsValidName(c.name)) return Status::Error(where + "name must be [A-Za-z0-9_.-]+");
-    if (!cameras.insert(c.name).second) return Status::Error(where + "duplicate name");
-    if (c.width <= 0 || c.height <= 0) return Status::Error(where + "width/height must be > 0");
-    if (!(c.fovy_deg > 0.0 && c.fovy_deg < 180.0)) {
-      return Status::Error(where + "fovy_deg must be in (0, 180)");
-    }
-  }
+  if (Status s = ValidateCameras(v.cameras, "vehicle '" + v.name + "', camera"); !s.ok()) return s;
+  if (Status s = ValidateSkin(v.airframe, "vehicle '" + v.name + "'"); !s.ok()) return s;
   const QuadrotorParams& p = v.params;
   if (p.mass_kg <= 0 || p.arm_m <= 0 || p.rotor_radius_m <= 0 || p.thrust_max_n <= 0 ||
       p.motor_tau_s <= 0 || p.yaw_moment_coeff_m <= 0 || p.ixx <= 0 || p.iyy <= 0 || p.izz <= 0 ||
@@ -92,6 +121,64 @@ Status ValidateVehicle(const VehicleSpec& v) {
     return Status::Error("vehicle '" + v.name + "': quadrotor parameters must be positive");
   }
   return Status::Ok();
+}
+
+// Removes every span from a "{{visual_begin}}" to the next "{{visual_end}}".
+StatusOr<std::string> DropVisualSpans(std::string text, const std::string& template_file) {
+  static const std::string kBegin = "{{visual_begin}}", kEnd = "{{visual_end}}";
+  if (text.find(kBegin) == std::string::npos) {
+    return Status::Error(template_file + ": a vehicle with an airframe needs " + kBegin + " ... " +
+                         kEnd + " around the template's visual geoms");
+  }
+  for (size_t at = text.find(kBegin); at != std::string::npos; at = text.find(kBegin, at)) {
+    const size_t end = text.find(kEnd, at);
+    if (end == std::string::npos) {
+      return Status::Error(template_file + ": " + kBegin + " without a following " + kEnd);
+    }
+    text.erase(at, end + kEnd.size() - at);
+  }
+  if (text.find(kEnd) != std::string::npos) {
+    return Status::Error(template_file + ": " + kEnd + " without a preceding " + kBegin);
+  }
+  return text;
+}
+
+// The template text `vehicle` is stamped from: with an airframe, its visual
+// spans dropped and an {{airframe}} placeholder required.
+StatusOr<std::string> VehicleTemplate(const std::string& template_inner, const VehicleSpec& vehicle,
+                                      const std::string& template_file) {
+  if (!vehicle.airframe) return template_inner;
+  StatusOr<std::string> dropped = DropVisualSpans(template_inner, template_file);
+  if (dropped.ok() && dropped.value().find("{{airframe}}") == std::string::npos) {
+    return Status::Error(template_file +
+                         ": a vehicle with an airframe needs an {{airframe}} placeholder in the "
+                         "root body");
+  }
+  return dropped;
+}
+
+// The airframe's own parameters, scaled so that its largest extent is size_m.
+AirframeParams SkinParams(const AirframeSkin& skin) {
+  AirframeParams params = FindAirframe(skin.class_name)->params;
+  if (skin.size_m > 0.0) params.scale *= skin.size_m / AirframeExtent(params).maxCoeff();
+  return params;
+}
+
+std::string SkinPrefix(const std::string& object) { return object + "/airframe"; }
+
+// The airframe body, fixed to its parent body's origin. The explicit zero
+// inertial keeps the geoms' default density out of the parent's mass.
+std::string SkinBodyXml(const std::string& object, const AirframeSkin& skin) {
+  return AirframeBodyMjcf(SkinParams(skin), SkinPrefix(object), "",
+                          "<inertial pos=\"0 0 0\" mass=\"0\" diaginertia=\"0 0 0\"/>");
+}
+
+// The airframe's materials (`rgb` on "body") and infrared temperatures.
+std::string SkinSectionsXml(const std::string& object, const AirframeSkin& skin, const Vec3& rgb) {
+  AirframeLivery livery;
+  livery.body_rgba << rgb, 1.0;
+  return AirframeAssetsMjcf(SkinPrefix(object), livery) +
+         AirframeCustomMjcf(SkinParams(skin), SkinPrefix(object));
 }
 
 // Replaces every "{{key}}" of `text` by its value.
@@ -112,23 +199,26 @@ std::string Substitute(std::string text,
 Status ValidateWorldSpec(const WorldSpec& spec) {
   if (!(spec.timestep_s > 0.0)) return Status::Error("timestep_s must be > 0");
   std::set<std::string> names;  // vehicles and actors share the label namespace
-  for (const VehicleSpec& v : spec.vehicles) {
-    if (!IsValidName(v.name)) {
-      return Status::Error("vehicle name '" + v.name + "' must be [A-Za-z0-9_.-]+");
+  auto check_name = [&names](const std::string& kind, const std::string& name) {
+    if (!IsValidName(name)) {
+      return Status::Error(kind + " name '" + name + "' must be [A-Za-z0-9_.-]+");
     }
-    if (!names.insert(v.name).second)
-      return Status::Error("duplicate object name '" + v.name + "'");
+    if (name == kWorldCameraOwner) {
+      return Status::Error(kind + " name '" + name + "' is reserved (world cameras are named '" +
+                           kWorldCameraOwner + "/<camera>')");
+    }
+    if (!names.insert(name).second) return Status::Error("duplicate object name '" + name + "'");
+    return Status::Ok();
+  };
+  for (const VehicleSpec& v : spec.vehicles) {
+    if (Status s = check_name("vehicle", v.name); !s.ok()) return s;
     if (Status s = ValidateVehicle(v); !s.ok()) return s;
   }
   for (const ActorSpec& a : spec.actors) {
-    if (!IsValidName(a.name)) {
-      return Status::Error("actor name '" + a.name + "' must be [A-Za-z0-9_.-]+");
-    }
-    if (!names.insert(a.name).second)
-      return Status::Error("duplicate object name '" + a.name + "'");
+    if (Status s = check_name("actor", a.name); !s.ok()) return s;
     if (Status s = ValidateActor(a); !s.ok()) return s;
   }
-  return Status::Ok();
+  return ValidateCameras(spec.world_cameras, "world camera");
 }
 
 StatusOr<std::string> ReadTextFile(const std::filesystem::path& path) {
@@ -189,20 +279,31 @@ StatusOr<std::string> StampVehicle(const std::string& template_inner, const Vehi
   }
   const Quat q_world_body(Eigen::AngleAxisd(vehicle.start_yaw_rad, Vec3::UnitZ()));
   const double rotor_offset_m = p.arm_m / std::sqrt(2.0);
+  StatusOr<std::string> inner = VehicleTemplate(template_inner, vehicle, template_file);
+  if (!inner.ok()) return inner.status();
+  const std::string airframe =
+      vehicle.airframe ? SkinBodyXml(vehicle.name, *vehicle.airframe) : std::string();
+  // MuJoCo draws geom groups 0-2 by default; 3 hides the colliding geoms
+  // inside the airframe without changing what they collide with.
+  const std::string collision_group = vehicle.airframe ? "3" : "0";
   std::string text =
-      Substitute(template_inner, {{"name", vehicle.name},
-                                  {"pos", Vec(vehicle.start_pos)},
-                                  {"quat", QuatText(q_world_body)},
-                                  {"livery", RgbaText(vehicle.livery_rgb)},
-                                  {"mass", Num(p.mass_kg)},
-                                  {"inertia", Num(p.ixx) + " " + Num(p.iyy) + " " + Num(p.izz)},
-                                  {"rx", Num(rotor_offset_m)},
-                                  {"ry", Num(rotor_offset_m)},
-                                  {"rotor_radius", Num(p.rotor_radius_m)},
-                                  {"thrust_max", Num(p.thrust_max_n)},
-                                  {"motor_tau", Num(p.motor_tau_s)},
-                                  {"k", Num(p.yaw_moment_coeff_m)},
-                                  {"cameras", cameras}});
+      Substitute(inner.value(), {{"name", vehicle.name},
+                                 {"pos", Vec(vehicle.start_pos)},
+                                 {"quat", QuatText(q_world_body)},
+                                 {"livery", RgbaText(vehicle.livery_rgb)},
+                                 {"mass", Num(p.mass_kg)},
+                                 {"inertia", Num(p.ixx) + " " + Num(p.iyy) + " " + Num(p.izz)},
+                                 {"rx", Num(rotor_offset_m)},
+                                 {"ry", Num(rotor_offset_m)},
+                                 {"rotor_radius", Num(p.rotor_radius_m)},
+                                 {"thrust_max", Num(p.thrust_max_n)},
+                                 {"motor_tau", Num(p.motor_tau_s)},
+                                 {"k", Num(p.yaw_moment_coeff_m)},
+                                 {"cameras", cameras},
+                                 {"visual_begin", ""},
+                                 {"visual_end", ""},
+                                 {"airframe", airframe},
+                                 {"collision_group", collision_group}});
   if (const size_t left = text.find("{{"); left != std::string::npos) {
     const size_t end = text.find("}}", left);
     return Status::Error(template_file + ": unknown placeholder '" +
@@ -211,7 +312,18 @@ StatusOr<std::string> StampVehicle(const std::string& template_inner, const Vehi
   return text;
 }
 
+Quat ActorOrientation(const ActorSpec& actor, size_t point) {
+  if (actor.rpy_deg.empty()) return Quat::Identity();
+  return Quat(CameraMountRotation(actor.rpy_deg[point])).normalized();
+}
+
 std::string ActorXml(const ActorSpec& actor) {
+  // Actors are scripted, not simulated: they take no part in contacts, so a
+  // vehicle flying through one is a scenario error the metrics see, not a crash.
+  std::string xml = "  <body name=\"" + actor.name + "\" mocap=\"true\" pos=\"" +
+                    Vec(actor.positions[0]) + "\" quat=\"" + QuatText(ActorOrientation(actor, 0)) +
+                    "\">\n";
+  if (actor.airframe) return xml + SkinBodyXml(actor.name, *actor.airframe) + "  </body>\n";
   // size: box half-extents; sphere radius; cylinder/capsule radius and half-length.
   std::string size;
   if (actor.shape == "box") {
@@ -221,10 +333,7 @@ std::string ActorXml(const ActorSpec& actor) {
   } else {
     size = Num(actor.size.x()) + " " + Num(actor.size.y());
   }
-  // Actors are scripted, not simulated: they take no part in contacts, so a
-  // vehicle flying through one is a scenario error the metrics see, not a crash.
-  return "  <body name=\"" + actor.name + "\" mocap=\"true\" pos=\"" + Vec(actor.positions[0]) +
-         "\">\n    <geom name=\"" + actor.name + "/geom\" type=\"" + actor.shape + "\" size=\"" +
+  return xml + "    <geom name=\"" + actor.name + "/geom\" type=\"" + actor.shape + "\" size=\"" +
          size + "\" rgba=\"" + RgbaText(actor.rgb) +
          "\" contype=\"0\" conaffinity=\"0\"/>\n  </body>\n";
 }
@@ -239,12 +348,14 @@ StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& 
   if (!template_inner.ok()) return template_inner.status();
 
   int offwidth = kMinOffscreenSize, offheight = kMinOffscreenSize;
-  for (const VehicleSpec& v : spec.vehicles) {
-    for (const CameraMount& c : v.cameras) {
+  auto cover = [&](const std::vector<CameraMount>& cameras) {
+    for (const CameraMount& c : cameras) {
       offwidth = std::max(offwidth, c.width);
       offheight = std::max(offheight, c.height);
     }
-  }
+  };
+  for (const VehicleSpec& v : spec.vehicles) cover(v.cameras);
+  cover(spec.world_cameras);
 
   // MuJoCo accepts repeated top-level sections; later attributes win, so the
   // scenario's timestep and buffer size override whatever the world says.
@@ -260,10 +371,21 @@ StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& 
     if (!stamped.ok()) return stamped.status();
     xml += "<!-- vehicle " + v.name + " from " + CommentSafe(template_file) + " -->\n" +
            stamped.value() + "\n";
+    if (v.airframe) xml += SkinSectionsXml(v.name, *v.airframe, v.livery_rgb);
   }
   if (!spec.actors.empty()) {
     xml += "<worldbody>\n";
     for (const ActorSpec& a : spec.actors) xml += ActorXml(a);
+    xml += "</worldbody>\n";
+    for (const ActorSpec& a : spec.actors) {
+      if (a.airframe) xml += SkinSectionsXml(a.name, *a.airframe, a.rgb);
+    }
+  }
+  if (!spec.world_cameras.empty()) {
+    xml += "<worldbody>\n";
+    for (const CameraMount& c : spec.world_cameras) {
+      xml += "  " + CameraXml(kWorldCameraOwner, c) + "\n";
+    }
     xml += "</worldbody>\n";
   }
   xml += "</mujoco>\n";

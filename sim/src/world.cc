@@ -102,13 +102,31 @@ StatusOr<mjModel*> LoadFromString(const std::string& xml) {
 // filters) at the end of act[], in actuator order, after the stateless ones.
 int ActIndex(const mjModel* m, int actuator_id) { return actuator_id - (m->nu - m->na); }
 
-Vec3 Lerp(const ActorSpec& a, double t_s) {
-  if (t_s <= a.times_s.front()) return a.positions.front();
-  if (t_s >= a.times_s.back()) return a.positions.back();
+// Where t_s falls on an actor's path: between points k and k + 1, a fraction
+// u of the way (k the last point and u 0 at and after its time).
+struct PathPosition {
+  size_t k = 0;
+  double u = 0.0;
+};
+
+PathPosition Locate(const ActorSpec& a, double t_s) {
+  if (t_s <= a.times_s.front()) return {0, 0.0};
+  if (t_s >= a.times_s.back()) return {a.times_s.size() - 1, 0.0};
   const auto upper = std::upper_bound(a.times_s.begin(), a.times_s.end(), t_s);
   const size_t k = static_cast<size_t>(upper - a.times_s.begin()) - 1;
-  const double u = (t_s - a.times_s[k]) / (a.times_s[k + 1] - a.times_s[k]);
-  return a.positions[k] + u * (a.positions[k + 1] - a.positions[k]);
+  return {k, (t_s - a.times_s[k]) / (a.times_s[k + 1] - a.times_s[k])};
+}
+
+Vec3 Lerp(const ActorSpec& a, const PathPosition& at) {
+  if (at.u == 0.0) return a.positions[at.k];
+  return a.positions[at.k] + at.u * (a.positions[at.k + 1] - a.positions[at.k]);
+}
+
+// Eigen's slerp takes the shorter arc between the two keyframes.
+Quat Slerp(const ActorSpec& a, const PathPosition& at) {
+  const Quat q = internal::ActorOrientation(a, at.k);
+  if (at.u == 0.0) return q;
+  return q.slerp(at.u, internal::ActorOrientation(a, at.k + 1)).normalized();
 }
 
 }  // namespace
@@ -300,9 +318,18 @@ void World::ApplyDrag() {
 void World::MoveActors(double t_s) {
   mjData* d = data_.get();
   for (size_t a = 0; a < spec_.actors.size(); ++a) {
-    const Vec3 p_world = Lerp(spec_.actors[a], t_s);
+    const ActorSpec& actor = spec_.actors[a];
+    const PathPosition at = Locate(actor, t_s);
+    const Vec3 p_world = Lerp(actor, at);
     mjtNum* pos = d->mocap_pos + 3 * actor_mocap_ids_[a];
     for (int i = 0; i < 3; ++i) pos[i] = p_world[i];
+    if (actor.rpy_deg.empty()) continue;  // the body keeps its compiled (level) orientation
+    const Quat q_world_body = Slerp(actor, at);
+    mjtNum* quat = d->mocap_quat + 4 * actor_mocap_ids_[a];
+    quat[0] = q_world_body.w();
+    quat[1] = q_world_body.x();
+    quat[2] = q_world_body.y();
+    quat[3] = q_world_body.z();
   }
 }
 

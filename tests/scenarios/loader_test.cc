@@ -880,6 +880,73 @@ TEST_F(LoaderTest, ActorPathTimes) {
             "s.yaml:30: key 'actors[0].name': name 'leader' is already used by a vehicle or actor");
 }
 
+TEST_F(LoaderTest, AirframesAndActorOrientationsLoad) {
+  std::string text = Valid("    start: {position: [0, 0, 30]}\n",
+                           "    start: {position: [0, 0, 30]}\n"
+                           "    airframe: {class: cessna_like, size_m: 1.5}\n");
+  text +=
+      "actors:\n"
+      "  - name: airliner\n"
+      "    airframe: {class: airliner_twin}\n"
+      "    rgb: [0.9, 0.1, 0.1]\n"
+      "    path:\n"
+      "      - {t: 0, position: [0, 100, 50], rpy_deg: [0, 0, 90]}\n"
+      "      - {t: 10, position: [0, 200, 50], rpy_deg: [30, 5, 180]}\n";
+  const StatusOr<Scenario> r = Load(text);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_TRUE(r->vehicles[0].airframe.has_value());
+  EXPECT_EQ(r->vehicles[0].airframe->class_name, "cessna_like");
+  EXPECT_DOUBLE_EQ(r->vehicles[0].airframe->size_m, 1.5);
+  EXPECT_FALSE(r->vehicles[1].airframe.has_value());
+  ASSERT_EQ(r->actors.size(), 1u);
+  const sim::ActorSpec& a = r->actors[0];
+  ASSERT_TRUE(a.airframe.has_value());
+  EXPECT_EQ(a.airframe->class_name, "airliner_twin");
+  EXPECT_DOUBLE_EQ(a.airframe->size_m, 0.0);  // native size
+  EXPECT_EQ(a.rpy_deg, (std::vector<Vec3>{Vec3(0, 0, 90), Vec3(30, 5, 180)}));
+}
+
+TEST_F(LoaderTest, BadAirframesAndOrientationsAreNamed) {
+  const std::string at_leader = "    start: {position: [0, 0, 30]}\n";
+  auto leader_with = [&](const std::string& airframe) {
+    return Valid(at_leader, at_leader + "    airframe: " + airframe + "\n");
+  };
+  EXPECT_EQ(Error(leader_with("{class: cesna_like}")),
+            "s.yaml:8: key 'vehicles[0].airframe.class': unknown airframe class 'cesna_like' "
+            "(did you mean 'cessna_like'?)");
+  EXPECT_EQ(Error(leader_with("{class: cessna_like, size_m: -1}")),
+            "s.yaml:8: key 'vehicles[0].airframe.size_m': size_m must be >= 0, got -1");
+  EXPECT_EQ(Error(leader_with("{size_m: 2}")),
+            "s.yaml:8: key 'vehicles[0].airframe.class': required key is missing");
+  EXPECT_EQ(Error(leader_with("{class: cessna_like, scale: 2}")),
+            "s.yaml:8: key 'vehicles[0].airframe.scale': unknown key 'scale' (known: class, "
+            "size_m)");
+  EXPECT_EQ(Error(Valid("  - name: leader\n", "  - name: world\n")),
+            "s.yaml:6: key 'vehicles[0].name': name 'world' is reserved (world cameras are "
+            "named 'world/<camera>')");
+  const std::string actor =
+      "actors:\n  - name: kite\n    airframe: {class: glider_ttail}\n    path:\n"
+      "      - {t: 0, position: [0, 0, 10], rpy_deg: [0, 0, 0]}\n"
+      "      - {t: 5, position: [1, 0, 10]}\n";
+  EXPECT_EQ(Error(std::string(kValid) + actor),
+            "s.yaml:34: key 'actors[0].path[1]': rpy_deg must be given for every path point or "
+            "for none (the first point has one)");
+  std::string late = actor;
+  Replace(late, ", rpy_deg: [0, 0, 0]}", "}");
+  Replace(late, "[1, 0, 10]}", "[1, 0, 10], rpy_deg: [0, 0, 0]}");
+  EXPECT_EQ(Error(std::string(kValid) + late),
+            "s.yaml:34: key 'actors[0].path[1].rpy_deg': rpy_deg must be given for every path "
+            "point or for none (the first point has none)");
+  std::string far = actor;
+  Replace(far, "rpy_deg: [0, 0, 0]", "rpy_deg: [0, 0, 400]");
+  EXPECT_EQ(Error(std::string(kValid) + far),
+            "s.yaml:33: key 'actors[0].path[0].rpy_deg[2]': rpy_deg[2] must be <= 360, got 400");
+  std::string shaped = actor;
+  Replace(shaped, "    airframe:", "    shape: sphere\n    airframe:");
+  EXPECT_EQ(Error(std::string(kValid) + shaped),
+            "s.yaml:31: key 'actors[0].shape': shape does not apply to an actor with an airframe");
+}
+
 TEST_F(LoaderTest, ChoicesSuggestTheClosest) {
   EXPECT_EQ(Error(Valid("start: {position: [0, 0, 30]}",
                         "type: quadrotr\n    start: {position: [0, 0, 30]}")),

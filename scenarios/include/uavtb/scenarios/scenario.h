@@ -32,6 +32,8 @@ struct VehicleConfig {
   Vec3 start_pos = Vec3(0, 0, 30);
   double start_yaw_deg = 0;
   Vec3 livery_rgb = Vec3(1.0, 0.35, 0.0);
+  // Drawn as a catalogue airframe, flown as the template's quadrotor.
+  std::optional<sim::AirframeSkin> airframe;
   sim::AutopilotOptions autopilot;
   std::vector<sim::Waypoint> path;  // empty: hover at start (or under a controller)
   int line = 0;                     // source line, for messages

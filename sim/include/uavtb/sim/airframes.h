@@ -188,6 +188,13 @@ struct AirframeParams {
 
   AirframeThermal thermal = {};
 
+  // Uniform scale of the finished shape: AirframeBodyMjcf multiplies every
+  // geom position and size by it, AirframeNominalSize and AirframeExtent their
+  // results. The lengths above are the design's and are checked unscaled, so
+  // a scaled class keeps its proportions exactly (also the minimum rotor
+  // thickness, which a scaled set of lengths would not); > 0.
+  double scale = 1.0;
+
   // Rejects non-finite numbers, a bad name, sizes a family needs that are not
   // > 0, counts that do not fit the family or placement: "airframe <name>:
   // <key> must be ..., got <v>".
@@ -208,6 +215,11 @@ struct AirframeSize {
   double span_m = 0.0;
 };
 AirframeSize AirframeNominalSize(const AirframeParams& params);
+
+// Size of the axis-aligned bounding box of AirframeBodyMjcf's geoms along body
+// x, y and z (exact, scale included); the box is centred on the body origin.
+// params must validate.
+Vec3 AirframeExtent(const AirframeParams& params);
 
 // Colours of the four materials (rgba in [0, 1]). The defaults are light
 // greys, so the whole airframe stands out against the dark studio background.

@@ -52,6 +52,21 @@ struct CameraMount {
   int height = 480;
 };
 
+// A vehicle or actor drawn as a class of the airframe catalogue (airframes.h,
+// docs/airframes.md) instead of its own geoms. The airframe's geoms are
+// visual only (no contacts, no mass): a vehicle still flies, collides and
+// weighs as its template says. They sit in a body "<object>/airframe/base"
+// fixed to the object's root body at its origin, nose along body +x, with
+// materials "<object>/airframe/body|wing|rotor|engine" (the object's colour
+// tints "body"; the others keep the catalogue's greys) and the class's
+// infrared temperatures.
+struct AirframeSkin {
+  std::string class_name;  // a name of AirframeCatalogue(), e.g. "cessna_like"
+  // Largest extent of the airframe's bounding box (AirframeExtent) after a
+  // uniform scaling; 0 keeps the class's own size.
+  double size_m = 0.0;
+};
+
 struct VehicleSpec {
   std::string name;                // prefix of every MJCF element of this vehicle
   std::string type = "quadrotor";  // only quadrotor for now
@@ -59,10 +74,16 @@ struct VehicleSpec {
   // start does not drop while the motors spin up.
   Vec3 start_pos = Vec3(0, 0, 30);
   double start_yaw_rad = 0.0;
-  // Livery: colour of the arms and rotor discs, RGB in [0,1].
+  // Livery: colour of the arms and rotor discs, RGB in [0,1] (with an
+  // airframe: of its "body" material).
   Vec3 livery_rgb = Vec3(1.0, 0.35, 0.0);
   QuadrotorParams params;
   std::vector<CameraMount> cameras;
+  // Set: the template's visual-only geoms (between its {{visual_begin}} and
+  // {{visual_end}} markers) give way to the airframe, and its colliding geoms
+  // are moved to geom group 3, which MuJoCo does not draw by default, so only
+  // the airframe is seen. Mass, inertia, rotors and contacts are unchanged.
+  std::optional<AirframeSkin> airframe;
 };
 
 // A scripted object on a mocap body, moved along a piecewise-linear path
@@ -74,10 +95,24 @@ struct ActorSpec {
   // MuJoCo geom size: box half-extents; sphere (radius); cylinder and capsule
   // (radius, half-length). Positions are of the geom centre.
   Vec3 size = Vec3(0.5, 0.5, 0.5);
-  Vec3 rgb = Vec3(0.6, 0.6, 0.6);
+  Vec3 rgb = Vec3(0.6, 0.6, 0.6);  // with an airframe: of its "body" material
+  // Set: drawn as this airframe (centred on the path) instead of shape and size.
+  std::optional<AirframeSkin> airframe;
   std::vector<double> times_s;  // strictly increasing, times_s[0] = 0
   std::vector<Vec3> positions;  // same length as times_s
+  // Orientation keyframes, empty (level, body axes along the world's) or one
+  // per path point: (roll, pitch, yaw) in degrees with the CameraMount
+  // convention, R_world_body = Rz(yaw) * Ry(-pitch) * Rx(roll) (yaw > 0 turns
+  // the nose left, pitch > 0 raises it, roll > 0 lowers the right wing).
+  // Between points the orientation is the quaternion slerp of the two
+  // keyframes (the shorter way round: a turn of 180 degrees or more needs
+  // intermediate points); held after the last one.
+  std::vector<Vec3> rpy_deg;
 };
+
+// World cameras are named "<kWorldCameraOwner>/<camera>", as if carried by a
+// vehicle of that name, so no vehicle or actor may take it.
+inline constexpr char kWorldCameraOwner[] = "world";
 
 struct WorldSpec {
   std::filesystem::path world_file;        // base MJCF, e.g. worlds/open_field.xml
@@ -85,6 +120,13 @@ struct WorldSpec {
   double timestep_s = 0.002;
   std::vector<VehicleSpec> vehicles;
   std::vector<ActorSpec> actors;
+  // Cameras fixed in the world, named "world/<name>" (so CameraId("world",
+  // name) finds them; no object may be named "world"). pos_body is the
+  // position in the world frame and rpy_deg turns the camera about the world
+  // axes with the CameraMount formula: zero looks along world +x with image
+  // up along world +z; rpy (0, -90, 90) looks straight down with image up
+  // along world +y.
+  std::vector<CameraMount> world_cameras;
   // Wind felt by every vehicle through its air-relative drag; none when empty.
   // Gusts draw from Rng(seed, "sim.wind").
   std::optional<WindOptions> wind;
@@ -154,8 +196,10 @@ class World {
   bool visible(int label_id) const;
 
   const std::vector<ObjectInfo>& objects() const { return objects_; }
-  // MuJoCo camera id of camera `camera` on vehicle `vehicle`, -1 if unknown.
+  // MuJoCo camera id of camera `camera` on vehicle `vehicle` ("world" for a
+  // world camera), -1 if unknown.
   int CameraId(const std::string& vehicle, const std::string& camera) const;
+  const std::vector<CameraMount>& world_cameras() const { return spec_.world_cameras; }
 
   // Ground-truth pose of an object's root body (labels and metrics only).
   Vec3 ObjectPosition(int label_id) const;
