@@ -28,3 +28,7 @@ add_executable(bench_leader bench_leader.cc)
 target_link_libraries(bench_leader PRIVATE uavtb_perception opencv_imgproc benchmark::benchmark
                                    uavtb_warnings)
 target_compile_definitions(bench_leader PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+add_executable(bench_datagen bench_datagen.cc)
+target_link_libraries(bench_datagen PRIVATE uavtb_scenarios benchmark::benchmark uavtb_warnings)
+target_compile_definitions(bench_datagen PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

@@ -175,7 +175,8 @@ StatusOr<DatagenResult> RunDatagen(const DatagenSpec& spec, const DatagenOptions
   Progress progress(opt.progress, static_cast<long>(todo.size()) * spec.frames_per_sequence);
   if (opt.jobs == 1) {
     for (int k : todo) {
-      if (Status st = datagen_internal::RenderSequence(spec, info, k, dir, [&] { progress.Add(1); });
+      if (Status st = datagen_internal::RenderSequence(
+              spec, info, k, dir, [&] { progress.Add(1); }, &r.timings);
           !st.ok()) {
         progress.Done();
         return st;

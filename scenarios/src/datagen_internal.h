@@ -9,6 +9,7 @@
 #include "uavtb/core/rng.h"
 #include "uavtb/core/status.h"
 #include "uavtb/scenarios/datagen.h"
+#include "uavtb/scenarios/runner.h"
 
 namespace uavtb::scenarios::datagen_internal {
 
@@ -25,9 +26,11 @@ std::string SequenceName(int k);
 StatusOr<InjectorConfig> DrawInjector(const DatagenSpec& spec, const InjectorTemplate& t, Rng& rng);
 
 // Renders sequence k into `dir` (its frames, then sequences/<seq>.json);
-// `on_frame` is called after each frame is written.
+// `on_frame` is called after each frame is written. The run's stage times
+// (and "write": encoding, checksums, files) are added to *timings if given.
 Status RenderSequence(const DatagenSpec& spec, const Json& info, int k,
-                      const std::filesystem::path& dir, const std::function<void()>& on_frame);
+                      const std::filesystem::path& dir, const std::function<void()>& on_frame,
+                      std::vector<StageTiming>* timings = nullptr);
 
 // Whether sequences/<seq>.json exists, belongs to this dataset and every file
 // it lists is present with its recorded size.

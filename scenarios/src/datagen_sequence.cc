@@ -1,6 +1,8 @@
 // One datagen sequence (docs/datagen.md): the scenario with this sequence's
 // draws applied, flown closed loop, and every captured frame written with
 // its labels; the sequence record last.
+#include <algorithm>
+#include <chrono>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -375,7 +377,7 @@ std::string SequenceName(int k) {
 }
 
 Status RenderSequence(const DatagenSpec& spec, const Json& info, int k, const fs::path& dir,
-                      const std::function<void()>& on_frame) {
+                      const std::function<void()>& on_frame, std::vector<StageTiming>* timings) {
   Json drawn;
   StatusOr<Scenario> s = SequenceScenario(spec, info["seed"].get<std::uint64_t>(), k, drawn);
   if (!s.ok()) return s.status();
@@ -390,16 +392,31 @@ Status RenderSequence(const DatagenSpec& spec, const Json& info, int k, const fs
   opt.capture_camera = spec.camera;
   const Tick first = FromSeconds(spec.warmup_s);
   render::CameraModel model;
+  double write_ms = 0;
   opt.on_frame = [&](const CapturedFrame& f, bool& stop) -> Status {
     if (f.t < first || !f.frame->valid) return Status::Ok();
     model = f.frame->camera_model;
-    if (Status st = writer.AddFrame(f); !st.ok()) return st;
+    const auto start = std::chrono::steady_clock::now();
+    const Status st = writer.AddFrame(f);
+    write_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!st.ok()) return st;
     if (on_frame) on_frame();
     stop = writer.frames() >= spec.frames_per_sequence;
     return Status::Ok();
   };
   StatusOr<RunResult> run = RunScenario(s.value(), opt);
   if (!run.ok()) return run.status();
+  if (timings) {
+    std::vector<StageTiming> stages = run->timings;
+    stages.push_back({"write", write_ms, 0, 0, writer.frames()});
+    for (const StageTiming& t : stages) {
+      auto it = std::find_if(timings->begin(), timings->end(),
+                             [&](const StageTiming& x) { return x.stage == t.stage; });
+      if (it == timings->end()) it = timings->insert(timings->end(), {t.stage, 0, 0, 0, 0});
+      it->total_ms += t.total_ms;
+      it->calls += t.calls;
+    }
+  }
   if (writer.frames() < spec.frames_per_sequence) {
     return Status::Internal(writer.sequence() + ": only " + std::to_string(writer.frames()) +
                             " of " + std::to_string(spec.frames_per_sequence) +

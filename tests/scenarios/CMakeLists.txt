@@ -3,6 +3,7 @@ uavtb_add_test(scenario_loader_test SOURCES loader_test.cc LIBS uavtb_scenarios 
 uavtb_add_test(scheduler_test SOURCES scheduler_test.cc LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scenario_run_test SOURCES run_test.cc LIBS uavtb_scenarios LABELS scenario)
 uavtb_add_test(cli_test SOURCES cli_test.cc cli_tools_test.cc cli_regress_test.cc cli_tune_test.cc
+          cli_datagen_test.cc
   LIBS uavtb_core opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(cli_test PRIVATE UAVTB_CLI="$<TARGET_FILE:uavtb>")
 add_dependencies(cli_test uavtb)

@@ -25,6 +25,7 @@
 
 #include "uavtb/core/status.h"
 #include "uavtb/core/types.h"
+#include "uavtb/scenarios/runner.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
@@ -103,7 +104,10 @@ struct DatagenOptions {
   std::filesystem::path out_dir;
   std::optional<std::uint64_t> seed;  // overrides the spec's
   Shard shard;
-  int jobs = 1;           // sequences rendered at a time (processes)
+  // Sequences rendered at a time. 1: in this process; more: in forked
+  // processes, which needs a process that has not rendered before (the
+  // software rasteriser's worker threads do not survive a fork).
+  int jobs = 1;
   bool progress = false;  // progress bar with ETA on stderr
 };
 
@@ -114,6 +118,10 @@ struct DatagenResult {
   double wall_s = 0;
   double frames_per_s = 0;
   bool finalized = false;  // dataset-level files written (unsharded runs)
+  // With jobs = 1: total milliseconds and calls per stage over the rendered
+  // sequences (render, inject, physics, ..., and write: encoding, checksums,
+  // files); empty with several processes.
+  std::vector<StageTiming> timings;
 };
 
 StatusOr<DatagenResult> RunDatagen(const DatagenSpec& spec, const DatagenOptions& options);
