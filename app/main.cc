@@ -11,6 +11,7 @@
 
 #include "datagen_cli.h"
 #include "uavtb/perception/metrics/mot_metrics.h"
+#include "uavtb/scenarios/coco_eval.h"
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/scenarios/regress.h"
 #include "uavtb/scenarios/runner.h"
@@ -129,7 +130,14 @@ int RunTune(const std::string& file, const uavtb::scenarios::TuneOptions& option
   return kExitPass;
 }
 
-int RunEval(const std::string& gt_file, const std::string& pred_file, double iou) {
+int RunEval(const std::string& gt_file, const std::string& pred_file, const std::string& format,
+            double iou) {
+  if (format == "coco") {
+    auto r = uavtb::scenarios::EvaluateCoco(gt_file, pred_file, iou);
+    if (!r.ok()) return ExitFor(r.status());
+    std::fputs(uavtb::scenarios::CocoEvalTable(r.value()).c_str(), stdout);
+    return kExitPass;
+  }
   namespace perception = uavtb::perception;
   auto gt = perception::ReadMotFile(gt_file);
   if (!gt.ok()) return ExitFor(gt.status());
@@ -230,14 +238,17 @@ int main(int argc, char** argv) {
   std::string eval_gt, eval_pred, eval_format = "mot";
   double eval_iou = 0.5;
   CLI::App* eval = app.add_subcommand(
-      "eval", "Tracking metrics (CLEAR-MOT, IDF1, detection P/R/F) of MOTChallenge files");
-  eval->add_option("--gt", eval_gt, "ground truth, MOTChallenge text")
+      "eval", "Tracking metrics (CLEAR-MOT, IDF1, detection P/R/F) of MOTChallenge files, "
+              "detection P/R/F and AP of COCO files");
+  eval->add_option("--gt", eval_gt, "ground truth: MOTChallenge text or COCO JSON")
       ->required()
       ->check(CLI::ExistingFile);
-  eval->add_option("--pred", eval_pred, "tracker or detector output, MOTChallenge text")
+  eval->add_option("--pred", eval_pred,
+                   "tracker or detector output: MOTChallenge text, COCO results or COCO JSON")
       ->required()
       ->check(CLI::ExistingFile);
-  eval->add_option("--format", eval_format, "input format (mot)")->check(CLI::IsMember({"mot"}));
+  eval->add_option("--format", eval_format, "input format: mot (default) or coco")
+      ->check(CLI::IsMember({"mot", "coco"}));
   eval->add_option("--iou", eval_iou, "IoU a match needs (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
 
@@ -278,7 +289,7 @@ int main(int argc, char** argv) {
       return RunRegress(regress_options);
     }
     if (datagen.Selected()) return datagen.Run(quiet);
-    if (*eval) return RunEval(eval_gt, eval_pred, eval_iou);
+    if (*eval) return RunEval(eval_gt, eval_pred, eval_format, eval_iou);
     if (*tune) {
       if (tune->count("--jobs") == 0) {
         tune_options.jobs = std::max(1u, std::thread::hardware_concurrency());

@@ -19,10 +19,10 @@ labels:
   min_visible_fraction: 0.05
   min_box_px: 2
   difficult_visible_fraction: 0.5
-  difficult_box_px: 12
+  difficult_box_px: 6
 randomize:
   livery: {vehicle: leader, min: [0.5, 0.1, 0.0], max: [1.0, 0.5, 0.1]}
-  offset: {x: [-30, -10], y: [-6, 6], z: [-3, 3]}
+  offset: {x: [-22, -8], y: [-4, 4], z: [-2, 2]}
   speed: [4, 8]
   camera: {fovy_deg: [50, 70], pitch_deg: [-2, 6]}
   injectors:

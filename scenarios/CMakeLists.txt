@@ -10,6 +10,7 @@ add_custom_command(
 add_library(uavtb_scenarios
   ${UAVTB_DEFAULT_SCENARIO_CC}
   src/chain_file.cc
+  src/coco_eval.cc
   src/datagen.cc
   src/datagen_dataset.cc
   src/datagen_sequence.cc

@@ -19,3 +19,5 @@ set_tests_properties(regress_fast PROPERTIES LABELS scenario)
 # Labelled datasets: formats, manifest, shards and merge, resume.
 uavtb_add_test(datagen_test SOURCES datagen_test.cc
   LIBS uavtb_scenarios opencv_imgcodecs nlohmann_json::nlohmann_json LABELS scenario)
+# COCO detection metrics (uavtb eval --format coco).
+uavtb_add_test(coco_eval_test SOURCES coco_eval_test.cc LIBS uavtb_scenarios LABELS unit)
