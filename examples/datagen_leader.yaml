@@ -21,7 +21,8 @@ labels:
   difficult_visible_fraction: 0.5
   difficult_box_px: 6
 randomize:
-  livery: {vehicle: leader, min: [0.5, 0.1, 0.0], max: [1.0, 0.5, 0.1]}
+  airframe: {vehicle: leader, classes: all, size_m: [0.8, 2.5]}
+  livery: {vehicle: leader, min: [0.1, 0.1, 0.1], max: [1.0, 1.0, 1.0]}
   offset: {x: [-22, -8], y: [-4, 4], z: [-2, 2]}
   speed: [4, 8]
   camera: {fovy_deg: [50, 70], pitch_deg: [-2, 6]}

@@ -108,10 +108,17 @@ Json DatasetInfo(const DatagenSpec& spec, std::uint64_t seed) {
   const std::string capture_vehicle = spec.camera.substr(0, spec.camera.find('/'));
   Json object_categories = Json::object();
   std::set<std::string> names;
+  // A vehicle's category: its airframe class (drawn, or fixed by the
+  // scenario), else its type.
   for (const auto& v : spec.scenario.vehicles) {
     if (v.name == capture_vehicle) continue;
-    object_categories[v.name] = v.type;
-    names.insert(v.type);
+    if (v.name == spec.randomize.airframe_vehicle) {
+      names.insert(spec.randomize.airframe_classes.begin(), spec.randomize.airframe_classes.end());
+      continue;
+    }
+    const std::string category = v.airframe ? v.airframe->class_name : v.type;
+    object_categories[v.name] = category;
+    names.insert(category);
   }
   for (const auto& a : spec.scenario.actors) {
     object_categories[a.name] = "obstacle";

@@ -94,6 +94,16 @@ StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed,
     drawn["world"] = s.world_file.filename().string();
   }
   for (auto& v : s.vehicles) {
+    if (v.name != r.airframe_vehicle) continue;
+    sim::AirframeSkin skin;
+    skin.class_name = r.airframe_classes[rng.UniformInt(
+        0, static_cast<std::int64_t>(r.airframe_classes.size()) - 1)];
+    if (r.airframe_size_m.given) skin.size_m = Round(Draw(rng, r.airframe_size_m), 1e4);
+    drawn["airframe"] = skin.class_name;
+    drawn["airframe_size_m"] = skin.size_m;
+    v.airframe = skin;
+  }
+  for (auto& v : s.vehicles) {
     if (v.name != r.livery_vehicle) continue;
     for (int i = 0; i < 3; ++i) v.livery_rgb[i] = rng.Uniform(r.livery_min[i], r.livery_max[i]);
     drawn["livery"] = Vec(v.livery_rgb, 1e4);
@@ -193,8 +203,10 @@ Json Polygons(const cv::Mat& mask) {
 
 class SequenceWriter {
  public:
-  SequenceWriter(const DatagenSpec& spec, const Json& info, int k, const fs::path& dir)
-      : spec_(spec), info_(info), seq_(SequenceName(k)), dir_(dir) {}
+  SequenceWriter(const DatagenSpec& spec, const Json& info, int k, const fs::path& dir,
+                 std::string drawn_airframe)
+      : spec_(spec), info_(info), seq_(SequenceName(k)), dir_(dir),
+        drawn_airframe_(std::move(drawn_airframe)) {}
 
   Status Write(const std::string& rel, const std::string& bytes) {
     if (Status st = WriteFileAtomic(dir_ / rel, bytes); !st.ok()) return Status::Internal(st.message());
@@ -302,7 +314,8 @@ class SequenceWriter {
       Json o;
       o["id"] = l.label_id;
       o["name"] = l.name;
-      const std::string category = info_["object_categories"].value(l.name, "");
+      std::string category = info_["object_categories"].value(l.name, "");
+      if (l.name == spec_.randomize.airframe_vehicle) category = drawn_airframe_;
       o["category_id"] = CategoryId(category);
       o["bbox"] = {l.box.x, l.box.y, l.box.width, l.box.height};
       o["area"] = l.visible_px;
@@ -363,6 +376,7 @@ class SequenceWriter {
   const Json& info_;
   std::string seq_;
   fs::path dir_;
+  std::string drawn_airframe_;  // the category of the airframe vehicle this sequence
   int frames_ = 0;
   Json frames_json_ = Json::array();
   Json files_ = Json::array();
@@ -381,7 +395,7 @@ Status RenderSequence(const DatagenSpec& spec, const Json& info, int k, const fs
   Json drawn;
   StatusOr<Scenario> s = SequenceScenario(spec, info["seed"].get<std::uint64_t>(), k, drawn);
   if (!s.ok()) return s.status();
-  SequenceWriter writer(spec, info, k, dir);
+  SequenceWriter writer(spec, info, k, dir, drawn.value("airframe", ""));
   std::error_code ec;
   for (const char* sub : {"images", "depth", "masks", "labels", "pose"}) {
     fs::create_directories(dir / sub / writer.sequence(), ec);

@@ -7,6 +7,7 @@
 #include "injector_registry.h"
 #include "uavtb/scenarios/datagen.h"
 #include "uavtb/scenarios/loader.h"
+#include "uavtb/sim/airframes.h"
 #include "yaml_reader.h"
 
 namespace uavtb::scenarios {
@@ -191,7 +192,7 @@ class SpecParser {
   }
 
   void ReadRandomize(const Value& v) {
-    const auto r = Map::Open(v, {"worlds", "livery", "offset", "speed", "sun", "camera",
+    const auto r = Map::Open(v, {"worlds", "airframe", "livery", "offset", "speed", "camera",
                                  "injectors"});
     if (!r) return;
     DatagenRandomization& out = spec_.randomize;
@@ -209,21 +210,13 @@ class SpecParser {
         out.worlds.push_back(fs::absolute(p));
       }
     }
+    if (auto airframe = r->Get("airframe")) ReadAirframe(*airframe);
     if (auto livery = r->Get("livery")) {
       if (const auto l = Map::Open(*livery, {"vehicle", "min", "max"}, {"vehicle"})) {
         l->Read("vehicle", out.livery_vehicle);
         l->Read("min", out.livery_min, yaml_reader::Closed(0, 1));
         l->Read("max", out.livery_max, yaml_reader::Closed(0, 1));
-        bool known = false;
-        yaml_reader::Keys names;
-        for (const auto& veh : spec_.scenario.vehicles) {
-          known |= veh.name == out.livery_vehicle;
-          names.push_back(veh.name);
-        }
-        if (!doc_.failed() && !known) {
-          l->Get("vehicle")->Fail("no vehicle '" + out.livery_vehicle + "'" +
-                                  yaml_reader::SuggestionSuffix(out.livery_vehicle, names));
-        }
+        CheckVehicle(*l->Get("vehicle"), out.livery_vehicle);
       }
     }
     if (auto offset = r->Get("offset")) {
@@ -250,6 +243,46 @@ class SpecParser {
       }
     }
     if (auto inj = r->Get("injectors")) ReadInjectors(*inj);
+  }
+
+  // randomize.airframe: {vehicle, classes: [..] | all, size_m: [lo, hi]}.
+  void ReadAirframe(const Value& v) {
+    const auto a = Map::Open(v, {"vehicle", "classes", "size_m"}, {"vehicle", "classes"});
+    if (!a) return;
+    DatagenRandomization& out = spec_.randomize;
+    a->Read("vehicle", out.airframe_vehicle);
+    CheckVehicle(*a->Get("vehicle"), out.airframe_vehicle);
+    const Value classes = *a->Get("classes");
+    yaml_reader::Keys known;
+    for (const auto& c : sim::AirframeCatalogue()) known.push_back(c.name);
+    if (classes.node().IsScalar() && classes.node().as<std::string>("") == "all") {
+      out.airframe_classes.assign(known.begin(), known.end());
+    } else {
+      for (const Value& c : classes.AsList().value_or(std::vector<Value>{})) {
+        const std::string name = c.AsString().value_or("");
+        if (doc_.failed()) return;
+        if (!sim::FindAirframe(name)) {
+          c.Fail("unknown airframe class '" + name + "'" + yaml_reader::SuggestionSuffix(name, known));
+          return;
+        }
+        out.airframe_classes.push_back(name);
+      }
+      if (!doc_.failed() && out.airframe_classes.empty()) classes.Fail("name at least one class, or all");
+    }
+    ReadDraw(*a, "size_m", out.airframe_size_m, yaml_reader::Above(0));
+    if (!doc_.failed() && out.airframe_vehicle == spec_.camera.substr(0, spec_.camera.find('/'))) {
+      a->Get("vehicle")->Fail("the capture camera's own vehicle cannot wear an airframe (its camera "
+                              "would sit inside it)");
+    }
+  }
+
+  void CheckVehicle(const Value& v, const std::string& name) {
+    yaml_reader::Keys names;
+    for (const auto& veh : spec_.scenario.vehicles) {
+      if (veh.name == name) return;
+      names.push_back(veh.name);
+    }
+    if (!doc_.failed()) v.Fail("no vehicle '" + name + "'" + yaml_reader::SuggestionSuffix(name, names));
   }
 
   const ControllerConfig* CaptureController() const {

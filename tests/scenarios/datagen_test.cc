@@ -79,6 +79,7 @@ warmup_s: 1
 segmentation: rle
 labels: {min_visible_fraction: 0.05, min_box_px: 2, difficult_box_px: 10}
 randomize:
+  airframe: {vehicle: leader, classes: [quad_x_450, cessna_like], size_m: [1.0, 1.6]}
   livery: {vehicle: leader, min: [0.2, 0.2, 0.2], max: [1, 1, 1]}
   offset: {x: [-14, -8], y: [-2, 2], z: [-1, 1]}
   camera: {pitch_deg: [-2, 4]}
@@ -111,6 +112,10 @@ TEST_F(DatagenTest, CocoPassesAStrictSchemaCheck) {
   const Json coco = Json::parse(ReadFile(dir_ / "full/annotations/coco.json"));
   std::set<long> category_ids, image_ids, annotation_ids;
   for (const auto& c : coco.at("categories")) EXPECT_TRUE(category_ids.insert(c.at("id").get<long>()).second);
+  // The categories are the spec's airframe classes, sorted, whatever was drawn.
+  ASSERT_EQ(coco.at("categories").size(), 2u);
+  EXPECT_EQ(coco["categories"][0]["name"], "cessna_like");
+  EXPECT_EQ(coco["categories"][1]["name"], "quad_x_450");
   std::map<long, std::pair<int, int>> sizes;
   for (const auto& im : coco.at("images")) {
     EXPECT_TRUE(image_ids.insert(im.at("id").get<long>()).second);
@@ -134,6 +139,11 @@ TEST_F(DatagenTest, CocoPassesAStrictSchemaCheck) {
     EXPECT_GT(a.at("area").get<double>(), 0);
     EXPECT_LE(a.at("area").get<double>(), b[2].get<double>() * b[3].get<double>());
     EXPECT_EQ(a.at("iscrowd"), 0);
+    // The category is the airframe drawn for the annotation's sequence.
+    const long k = (a.at("image_id").get<long>() - 1) / 6;
+    const Json rec = Json::parse(ReadFile(dir_ / "full/sequences" / ("seq_000" + std::to_string(k) + ".json")));
+    const std::string drawn = rec["drawn"]["airframe"];
+    EXPECT_EQ(a.at("category_id").get<int>(), drawn == "cessna_like" ? 1 : 2);
     // The RLE covers the image and its ones count the area.
     const auto& rle = a.at("segmentation");
     long total = 0, ones = 0;
@@ -292,6 +302,12 @@ TEST_F(DatagenTest, SpecErrorsNameFileLineAndKey) {
                 .find("low <= high"),
             std::string::npos);
   EXPECT_NE(error_of("randomize:\n  speed: [3]\n").find("a range is [low, high]"), std::string::npos);
+  EXPECT_NE(error_of("randomize:\n  airframe: {vehicle: leader, classes: [cesna_like]}\n")
+                .find("did you mean 'cessna_like'"),
+            std::string::npos);
+  EXPECT_NE(error_of("randomize:\n  airframe: {vehicle: follower, classes: all}\n")
+                .find("cannot wear an airframe"),
+            std::string::npos);
   EXPECT_NE(error_of("randomize:\n  worlds: [no_such_world.xml]\n").find("not found"),
             std::string::npos);
   EXPECT_FALSE(ParseShard("2/2").ok());

@@ -57,7 +57,12 @@ struct InjectorTemplate {
 
 struct DatagenRandomization {
   std::vector<std::filesystem::path> worlds;  // resolved; empty: the scenario's
-  std::string livery_vehicle;                 // "" : no livery draw
+  // A catalogue airframe per sequence for one vehicle (uniform over the
+  // classes), scaled to a drawn largest extent; "" : no airframe draw.
+  std::string airframe_vehicle;
+  std::vector<std::string> airframe_classes;
+  DrawRange airframe_size_m;
+  std::string livery_vehicle;  // "" : no livery draw
   Vec3 livery_min = Vec3::Zero(), livery_max = Vec3::Ones();
   // The formation offset of the capture camera's vehicle (leader frame), per axis.
   DrawRange offset[3];
