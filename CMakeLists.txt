@@ -28,6 +28,7 @@ set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${MUJOCO_LIBRA
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio features2d video calib3d)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

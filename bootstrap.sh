@@ -14,8 +14,9 @@ packages=(
   build-essential cmake pkg-config
   libmujoco-dev libosmesa6-dev
   libopencv-dev libopencv-contrib-dev
-  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge
 )
 
 missing=()

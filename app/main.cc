@@ -130,6 +130,18 @@ int RunTune(const std::string& file, const uavtb::scenarios::TuneOptions& option
   return kExitPass;
 }
 
+// One line of a `uavtb tune --batch-command` batch file (a Slurm array task).
+int RunTuneWorker(const std::string& file, const std::string& batch_file, int task) {
+  auto spec = uavtb::scenarios::LoadTuneSpec(file);
+  if (!spec.ok()) return ExitFor(spec.status());
+  auto r = uavtb::scenarios::RunTuneTask(spec.value(), batch_file, task);
+  if (!r.ok()) return ExitFor(r.status());
+  std::printf("%s task %d (seed %llu): %s\n", batch_file.c_str(), task,
+              static_cast<unsigned long long>(r->seed),
+              (r->out_dir / "report.json").string().c_str());
+  return kExitPass;
+}
+
 int RunEval(const std::string& gt_file, const std::string& pred_file, const std::string& format,
             double iou) {
   if (format == "coco") {
@@ -234,6 +246,22 @@ int main(int argc, char** argv) {
   tune->add_option("-j,--jobs", tune_options.jobs, "runs at a time (default: the core count)")
       ->check(CLI::Range(1, 1024));
   tune->add_option("--out", tune_options.out_dir, "output folder (default out/tune/<scenario>)");
+  tune->add_option("--batch-command", tune_options.batch_command,
+                   "run each batch through CMD BATCH_FILE instead of locally (docs/cluster.md)");
+
+  std::string worker_spec, worker_batch;
+  int worker_task = 0;
+  CLI::App* tune_worker = app.add_subcommand(
+      "tune-worker", "Run one line of a `tune --batch-command` batch file (docs/cluster.md)");
+  tune_worker->add_option("spec", worker_spec, "tune spec YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  tune_worker->add_option("--batch", worker_batch, "batch file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  tune_worker->add_option("--task", worker_task, "line of the batch file, from 0")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
 
   std::string eval_gt, eval_pred, eval_format = "mot";
   double eval_iou = 0.5;
@@ -295,8 +323,11 @@ int main(int argc, char** argv) {
         tune_options.jobs = std::max(1u, std::thread::hardware_concurrency());
       }
       tune_options.progress = !quiet && ::isatty(STDERR_FILENO);
+      std::error_code ec;
+      tune_options.uavtb = std::filesystem::read_symlink("/proc/self/exe", ec);
       return RunTune(tune_file, tune_options);
     }
+    if (*tune_worker) return RunTuneWorker(worker_spec, worker_batch, worker_task);
     if (*inject) {
       if (*inject_seed_opt) inject_options.seed = inject_seed;
       return Inject(chain_file, inject_options);

@@ -15,6 +15,7 @@ add_library(uavtb_scenarios
   src/datagen_dataset.cc
   src/datagen_sequence.cc
   src/datagen_spec.cc
+  src/png_encode.cc
   src/gallery.cc
   src/injector_registry.cc
   src/loader.cc
@@ -30,6 +31,7 @@ add_library(uavtb_scenarios
   src/plot.cc
   src/run_plots.cc
   src/tune.cc
+  src/tune_batch.cc
   src/video.cc)
 target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -37,5 +39,5 @@ target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOU
                                            UAVTB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(uavtb_scenarios
   PUBLIC uavtb_control uavtb_render uavtb_sim
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT opencv_imgproc opencv_imgcodecs opencv_videoio
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT PkgConfig::PNG opencv_imgproc opencv_imgcodecs opencv_videoio
           uavtb_warnings)

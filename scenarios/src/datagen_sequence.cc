@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "datagen_internal.h"
+#include "png_encode.h"
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/core/sha256.h"
@@ -214,9 +215,16 @@ class SequenceWriter {
     return Status::Ok();
   }
 
-  Status WriteImage(const std::string& rel, const cv::Mat& image, const std::vector<int>& params) {
+  // PNG through EncodePng (fixed row filter: `sub_filter` for images and
+  // depth, none for masks); JPEG through OpenCV at the spec's quality.
+  Status WriteImage(const std::string& rel, const cv::Mat& image, bool sub_filter = true) {
+    if (fs::path(rel).extension() == ".png") {
+      StatusOr<std::string> png = EncodePng(image, sub_filter);
+      if (!png.ok()) return png.status();
+      return Write(rel, png.value());
+    }
     std::vector<unsigned char> buf;
-    if (!cv::imencode(fs::path(rel).extension().string(), image, buf, params)) {
+    if (!cv::imencode(".jpg", image, buf, {cv::IMWRITE_JPEG_QUALITY, spec_.jpeg_quality})) {
       return Status::Internal("cannot encode " + rel);
     }
     return Write(rel, std::string(buf.begin(), buf.end()));
@@ -232,10 +240,7 @@ class SequenceWriter {
     rec["t_us"] = f.t;
     const std::string image = "images/" + stem + "." + spec_.image_format;
     rec["image"] = image;
-    const std::vector<int> params =
-        spec_.image_format == "png" ? std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1}
-                                    : std::vector<int>{cv::IMWRITE_JPEG_QUALITY, spec_.jpeg_quality};
-    if (Status st = WriteImage(image, frame.image, params); !st.ok()) return st;
+    if (Status st = WriteImage(image, frame.image); !st.ok()) return st;
     if (spec_.depth && !truth.depth_m.empty()) {
       // Millimetres; 0 = no return within 65.535 m (sky, far ground).
       cv::Mat mm(truth.depth_m.size(), CV_16UC1);
@@ -245,14 +250,13 @@ class SequenceWriter {
             (std::isfinite(v) && v > 0 && v <= 65535) ? static_cast<std::uint16_t>(v) : 0;
       });
       rec["depth"] = "depth/" + stem + ".png";
-      if (Status st = WriteImage(rec["depth"], mm, {cv::IMWRITE_PNG_COMPRESSION, 1}); !st.ok()) {
+      if (Status st = WriteImage(rec["depth"], mm); !st.ok()) {
         return st;
       }
     }
     if (spec_.masks && !truth.object_id.empty()) {
       rec["mask"] = "masks/" + stem + ".png";
-      if (Status st = WriteImage(rec["mask"], truth.object_id, {cv::IMWRITE_PNG_COMPRESSION, 1});
-          !st.ok()) {
+      if (Status st = WriteImage(rec["mask"], truth.object_id, /*sub_filter=*/false); !st.ok()) {
         return st;
       }
     }

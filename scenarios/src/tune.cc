@@ -1,8 +1,6 @@
 #include "uavtb/scenarios/tune.h"
 
 #include <nlopt.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -16,6 +14,7 @@
 #include <sstream>
 
 #include "option_fields.h"
+#include "tune_batch.h"
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/core/rng.h"
 #include "uavtb/scenarios/loader.h"
@@ -87,68 +86,10 @@ std::vector<double> DefaultGains(const TuneSpec& spec) {
   return g;
 }
 
-struct RunJob {
-  std::vector<double> gains;
-  std::uint64_t seed = 0;
-};
-
-// Runs every job in a forked process of its own, `jobs` at a time; returns
-// each run's report metrics (empty map: the run failed).
-std::vector<std::map<std::string, double>> RunBatch(const TuneSpec& spec,
-                                                    const std::vector<RunJob>& batch, int jobs) {
-  std::vector<std::map<std::string, double>> out(batch.size());
-  struct Child {
-    size_t index;
-    int fd;
-  };
-  std::map<pid_t, Child> running;
-  size_t next = 0;
-  auto collect = [&](pid_t pid, int status) {
-    const Child c = running.at(pid);
-    running.erase(pid);
-    std::string text;
-    char buf[4096];
-    for (ssize_t n; (n = ::read(c.fd, buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(n));
-    ::close(c.fd);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return;
-    std::istringstream in(text);
-    std::string name, value;
-    while (in >> name >> value) out[c.index][name] = value == "nan" ? NAN : std::stod(value);
-  };
-  while (next < batch.size() || !running.empty()) {
-    while (next < batch.size() && static_cast<int>(running.size()) < jobs) {
-      int fds[2];
-      if (::pipe(fds) != 0) return out;
-      std::fflush(nullptr);
-      const pid_t pid = ::fork();
-      if (pid == 0) {
-        ::close(fds[0]);
-        RunOptions o;
-        o.write_outputs = false;
-        o.seed = batch[next].seed;
-        auto r = RunScenario(WithGains(spec, batch[next].gains), o);
-        if (!r.ok()) ::_exit(3);
-        std::string text;
-        char line[256];
-        for (const auto& m : r->metrics) {
-          std::snprintf(line, sizeof line, "%s %.17g\n", m.name.c_str(), m.value);
-          text += line;
-        }
-        const ssize_t written = ::write(fds[1], text.data(), text.size());
-        ::_exit(written == static_cast<ssize_t>(text.size()) ? 0 : 3);
-      }
-      ::close(fds[1]);
-      if (pid < 0) {
-        ::close(fds[0]);
-        return out;
-      }
-      running[pid] = {next++, fds[0]};
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid > 0 && running.count(pid)) collect(pid, status);
-  }
-  return out;
+std::string RunFolderName(const char* prefix, int index, int width) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%s-%0*d", prefix, width, index);
+  return name;
 }
 
 constexpr double kFailedCost = 1e9;  // a run without a report (or a NaN metric)
@@ -158,40 +99,43 @@ class Evaluator {
   Evaluator(const TuneSpec& spec, const TuneOptions& o, TuneResult& r)
       : spec_(spec), options_(o), result_(r) {}
 
-  // Mean over `seeds` of each cost metric, per seed in *per_seed. Runs are
+  // Runs, as one batch, every (point, seed) not run yet. Runs are
   // deterministic, so a point already run (an optimiser starting at the
   // scenario's own gains) is not run again.
-  std::vector<double> Means(const std::vector<double>& gains,
-                            const std::vector<std::uint64_t>& seeds,
-                            std::vector<std::vector<double>>* per_seed) {
-    const auto key = std::make_pair(gains, seeds);
-    if (const auto hit = cache_.find(key); hit != cache_.end()) {
-      if (per_seed) *per_seed = hit->second.second;
-      return hit->second.first;
+  Status Prefetch(const std::vector<std::vector<double>>& points,
+                  const std::vector<std::uint64_t>& seeds) {
+    std::vector<std::pair<std::vector<double>, std::uint64_t>> todo;
+    for (const auto& p : points) {
+      for (const auto seed : seeds) {
+        const auto key = std::make_pair(p, seed);
+        if (!rows_.count(key) && std::find(todo.begin(), todo.end(), key) == todo.end()) {
+          todo.push_back(key);
+        }
+      }
     }
-    std::vector<std::vector<double>> rows;
-    const std::vector<double> mean = Run(gains, seeds, rows);
-    cache_[key] = {mean, rows};
-    if (per_seed) *per_seed = rows;
-    return mean;
+    if (todo.empty()) return Status::Ok();
+    StatusOr<std::vector<tune_batch::RunMetrics>> metrics = RunAll(todo);
+    if (!metrics.ok()) return metrics.status();
+    for (size_t i = 0; i < todo.size(); ++i) {
+      std::vector<double> row;
+      for (const auto& [metric, weight] : spec_.cost) {
+        const auto it = metrics.value()[i].find(metric);
+        row.push_back(it == metrics.value()[i].end() ? NAN : it->second);
+      }
+      rows_[todo[i]] = row;
+    }
+    return Status::Ok();
   }
 
-  std::vector<double> Run(const std::vector<double>& gains,
-                          const std::vector<std::uint64_t>& seeds,
-                          std::vector<std::vector<double>>& rows) const {
-    std::vector<std::vector<double>>* per_seed = &rows;
-    std::vector<RunJob> batch;
-    for (const auto seed : seeds) batch.push_back({gains, seed});
-    const auto metrics = RunBatch(spec_, batch, options_.jobs);
+  // Mean over `seeds` of each cost metric, per seed in *per_seed.
+  StatusOr<std::vector<double>> Means(const std::vector<double>& gains,
+                                      const std::vector<std::uint64_t>& seeds,
+                                      std::vector<std::vector<double>>* per_seed) {
+    if (Status st = Prefetch({gains}, seeds); !st.ok()) return st;
     std::vector<double> mean(spec_.cost.size(), 0.0);
-    for (const auto& m : metrics) {
-      std::vector<double> row;
-      for (size_t k = 0; k < spec_.cost.size(); ++k) {
-        const auto it = m.find(spec_.cost[k].first);
-        const double v = it == m.end() ? NAN : it->second;
-        row.push_back(v);
-        mean[k] += v / static_cast<double>(seeds.size());
-      }
+    for (const auto seed : seeds) {
+      const std::vector<double>& row = rows_.at({gains, seed});
+      for (size_t k = 0; k < row.size(); ++k) mean[k] += row[k] / static_cast<double>(seeds.size());
       if (per_seed) per_seed->push_back(row);
     }
     return mean;
@@ -203,11 +147,13 @@ class Evaluator {
     return std::isfinite(cost) ? cost : kFailedCost;
   }
 
-  double Evaluate(const std::vector<double>& gains) {
+  StatusOr<double> Evaluate(const std::vector<double>& gains) {
     TuneEvaluation e;
     e.index = static_cast<int>(result_.evaluations.size());
     e.gains = gains;
-    e.cost = Cost(Means(gains, spec_.seeds, &e.metrics));
+    StatusOr<std::vector<double>> means = Means(gains, spec_.seeds, &e.metrics);
+    if (!means.ok()) return means.status();
+    e.cost = Cost(means.value());
     if (result_.best < 0 || e.cost < result_.evaluations[result_.best].cost) result_.best = e.index;
     result_.evaluations.push_back(std::move(e));
     const TuneEvaluation& last = result_.evaluations.back();
@@ -224,12 +170,51 @@ class Evaluator {
   }
 
  private:
+  // Forked here, or through the batch command (tune.h).
+  StatusOr<std::vector<tune_batch::RunMetrics>> RunAll(
+      const std::vector<std::pair<std::vector<double>, std::uint64_t>>& todo) {
+    if (options_.batch_command.empty()) {
+      std::vector<Scenario> scenarios;
+      std::vector<std::uint64_t> seeds;
+      for (const auto& [gains, seed] : todo) {
+        scenarios.push_back(WithGains(spec_, gains));
+        seeds.push_back(seed);
+      }
+      return tune_batch::RunForked(scenarios, seeds, options_.jobs);
+    }
+    const fs::path out = fs::absolute(result_.out_dir);
+    std::vector<tune_batch::BatchRun> runs;
+    for (const auto& [gains, seed] : todo) {
+      tune_batch::BatchRun r;
+      r.run = runs_++;
+      for (size_t i = 0; i < gains.size(); ++i) r.gains.emplace_back(spec_.gains[i].name, gains[i]);
+      r.seed = seed;
+      r.out_dir = out / "runs" / RunFolderName("run", r.run, 6);
+      runs.push_back(std::move(r));
+    }
+    tune_batch::BatchCommand batch;
+    batch.command = options_.batch_command;
+    const int index = batches_++;
+    batch.file = out / "batches" / (RunFolderName("batch", index, 4) + ".jsonl");
+    batch.uavtb = options_.uavtb;
+    batch.spec = fs::absolute(spec_.source);
+    std::error_code ec;
+    if (index == 0) {
+      // An earlier tune's batches, logs and runs in this folder are not this one's.
+      fs::remove_all(out / "batches", ec);
+      fs::remove_all(out / "runs", ec);
+    }
+    fs::create_directories(batch.file.parent_path(), ec);
+    if (ec) return Status::Internal("cannot create " + batch.file.parent_path().string());
+    return tune_batch::RunThroughCommand(batch, runs);
+  }
+
   const TuneSpec& spec_;
   const TuneOptions& options_;
   TuneResult& result_;
-  std::map<std::pair<std::vector<double>, std::vector<std::uint64_t>>,
-           std::pair<std::vector<double>, std::vector<std::vector<double>>>>
-      cache_;
+  // The cost metrics of every run so far, by (gains, seed).
+  std::map<std::pair<std::vector<double>, std::uint64_t>, std::vector<double>> rows_;
+  int runs_ = 0, batches_ = 0;
 };
 
 nlopt::algorithm Algorithm(const std::string& method) {
@@ -241,9 +226,20 @@ nlopt::algorithm Algorithm(const std::string& method) {
   return nlopt::GN_ISRES;
 }
 
+struct ObjectiveData {
+  Evaluator* eval = nullptr;
+  Status error;  // why the optimiser was stopped
+};
+
 double Objective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free methods only
-  return static_cast<Evaluator*>(data)->Evaluate(std::vector<double>(x, x + n));
+  auto* d = static_cast<ObjectiveData*>(data);
+  StatusOr<double> cost = d->eval->Evaluate(std::vector<double>(x, x + n));
+  if (!cost.ok()) {
+    d->error = cost.status();
+    throw nlopt::forced_stop();  // nlopt.hpp turns it into a stop, optimize() rethrows it
+  }
+  return cost.value();
 }
 
 std::vector<std::vector<double>> GridPoints(const TuneSpec& spec) {
@@ -494,16 +490,27 @@ StatusOr<TuneResult> Tune(const TuneSpec& spec, const TuneOptions& options) {
 
   Evaluator eval(spec, options, r);
   r.default_gains = DefaultGains(spec);
-  r.default_cost = eval.Cost(eval.Means(r.default_gains, spec.seeds, nullptr));
-
+  // Grid and random points are known up front: one batch with the scenario's own gains.
+  std::vector<std::vector<double>> points;
   if (spec.method == "grid") {
-    for (const auto& p : GridPoints(spec)) eval.Evaluate(p);
+    points = GridPoints(spec);
   } else if (spec.method == "random") {
     Rng rng(spec.seed, "tune.random");
     for (int i = 0; i < spec.budget; ++i) {
       std::vector<double> p;
       for (const auto& g : spec.gains) p.push_back(rng.Uniform(g.lo, g.hi));
-      eval.Evaluate(p);
+      points.push_back(p);
+    }
+  }
+  points.insert(points.begin(), r.default_gains);
+  if (Status st = eval.Prefetch(points, spec.seeds); !st.ok()) return st;
+  StatusOr<std::vector<double>> default_means = eval.Means(r.default_gains, spec.seeds, nullptr);
+  if (!default_means.ok()) return default_means.status();
+  r.default_cost = eval.Cost(default_means.value());
+
+  if (spec.method == "grid" || spec.method == "random") {
+    for (size_t i = 1; i < points.size(); ++i) {
+      if (StatusOr<double> c = eval.Evaluate(points[i]); !c.ok()) return c.status();
     }
   } else {
     const unsigned n = static_cast<unsigned>(spec.gains.size());
@@ -519,23 +526,50 @@ StatusOr<TuneResult> Tune(const TuneSpec& spec, const TuneOptions& options) {
     opt.set_upper_bounds(hi);
     opt.set_initial_step(step);
     opt.set_maxeval(spec.budget);
-    opt.set_min_objective(&Objective, &eval);
+    ObjectiveData data{&eval, Status::Ok()};
+    opt.set_min_objective(&Objective, &data);
     nlopt::srand(spec.seed);  // CRS2 and ISRES draw from NLopt's generator
     double best = 0;
     try {
       opt.optimize(x, best);
     } catch (const std::exception& e) {
+      if (!data.error.ok()) return data.error;
       // Budget reached or a roundoff stop: the evaluations so far stand.
       if (r.evaluations.empty()) return Status::Internal(std::string("nlopt: ") + e.what());
     }
   }
   if (r.best < 0) return Status::Internal("no evaluation finished");
   if (!spec.held_out_seeds.empty()) {
-    r.held_out_default = eval.Means(r.default_gains, spec.held_out_seeds, nullptr);
-    r.held_out_best = eval.Means(r.evaluations[r.best].gains, spec.held_out_seeds, nullptr);
+    const std::vector<double>& best = r.evaluations[r.best].gains;
+    if (Status st = eval.Prefetch({r.default_gains, best}, spec.held_out_seeds); !st.ok()) return st;
+    r.held_out_default = eval.Means(r.default_gains, spec.held_out_seeds, nullptr).value();
+    r.held_out_best = eval.Means(best, spec.held_out_seeds, nullptr).value();
   }
   if (Status st = WriteOutputs(spec, r); !st.ok()) return st;
   return r;
+}
+
+StatusOr<RunResult> RunTuneTask(const TuneSpec& spec, const fs::path& batch_file, int task) {
+  StatusOr<tune_batch::BatchRun> line = tune_batch::ReadBatchLine(batch_file, task);
+  if (!line.ok()) return line.status();
+  std::vector<double> gains;
+  std::string names;
+  for (const auto& g : spec.gains) {
+    names += (names.empty() ? "" : ", ") + g.name;
+    const auto it = std::find_if(line->gains.begin(), line->gains.end(),
+                                 [&](const auto& named) { return named.first == g.name; });
+    if (it != line->gains.end()) gains.push_back(it->second);
+  }
+  if (gains.size() != spec.gains.size() || line->gains.size() != spec.gains.size()) {
+    return Status::Error(batch_file.string() + ":" + std::to_string(task + 1) +
+                         ": the gains are not the spec's (" + names + ")");
+  }
+  RunOptions o;
+  o.out_dir = line->out_dir;
+  o.seed = line->seed;
+  o.video = false;
+  o.plots = false;
+  return RunScenario(WithGains(spec, gains), o);
 }
 
 }  // namespace uavtb::scenarios

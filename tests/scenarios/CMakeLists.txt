@@ -17,7 +17,8 @@ add_test(NAME regress_fast
           --out ${CMAKE_BINARY_DIR}/regress_fast)
 set_tests_properties(regress_fast PROPERTIES LABELS scenario)
 # Labelled datasets: formats, manifest, shards and merge, resume.
-uavtb_add_test(datagen_test SOURCES datagen_test.cc
+uavtb_add_test(datagen_test SOURCES datagen_test.cc png_encode_test.cc
   LIBS uavtb_scenarios opencv_imgcodecs nlohmann_json::nlohmann_json LABELS scenario)
+target_include_directories(datagen_test PRIVATE ${CMAKE_SOURCE_DIR}/scenarios/src)
 # COCO detection metrics (uavtb eval --format coco).
 uavtb_add_test(coco_eval_test SOURCES coco_eval_test.cc LIBS uavtb_scenarios LABELS unit)
