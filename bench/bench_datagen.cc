@@ -32,8 +32,9 @@ const DatagenSpec* Spec() {
     text << in.rdbuf();
     std::string yaml = text.str();
     yaml.replace(yaml.find("frames_per_sequence: 100"), 24, "frames_per_sequence: 40");
-    // Same folder as the original, so its relative scenario path resolves.
-    const fs::path copy = src.parent_path() / (".bench_datagen_" + std::to_string(::getpid()) + ".yaml");
+    const std::string rel = "scenario: ../";
+    yaml.replace(yaml.find(rel), rel.size(), "scenario: " + std::string(UAVTB_SOURCE_DIR) + "/");
+    const fs::path copy = fs::temp_directory_path() / ("uavtb_bench_datagen_" + std::to_string(::getpid()) + ".yaml");
     std::ofstream(copy) << yaml;
     auto loaded = LoadDatagenSpec(copy);
     fs::remove(copy);
