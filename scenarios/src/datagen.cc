@@ -6,12 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <set>
 
 #include "datagen_internal.h"
+#include "progress_bar.h"
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/core/sha256.h"
 
@@ -21,41 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using datagen_internal::Json;
 
-class Progress {
- public:
-  Progress(bool enabled, long total) : enabled_(enabled), total_(total) {}
-  void Add(long n) {
-    done_ += n;
-    const double wall = Seconds();
-    if (!enabled_ || (wall - last_ < 0.25 && done_ < total_)) return;
-    last_ = wall;
-    const double frac = total_ > 0 ? static_cast<double>(done_) / total_ : 1.0;
-    const int filled = static_cast<int>(frac * 30);
-    const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
-    std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  %ld/%ld frames  %.1f fps  ETA %.0f s ", filled,
-                 "##############################", 30 - filled, "", frac * 100, done_, total_,
-                 wall > 0 ? done_ / wall : 0.0, eta);
-    std::fflush(stderr);
-  }
-  void Done() {
-    if (enabled_) std::fprintf(stderr, "\r%*s\r", 90, "");
-  }
-  long done() const { return done_; }
-  double Seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  bool enabled_;
-  long total_, done_ = 0;
-  double last_ = -1;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 // Renders `todo` with up to `jobs` forked processes; each child reports one
 // byte per frame on a pipe for the progress bar.
 Status RenderInProcesses(const DatagenSpec& spec, const Json& info, const std::vector<int>& todo,
-                         const fs::path& dir, int jobs, Progress& progress) {
+                         const fs::path& dir, int jobs, ProgressBar& progress) {
   int fds[2];
   if (::pipe(fds) != 0) return Status::Internal("pipe failed");
   std::map<pid_t, int> running;  // pid -> sequence
@@ -179,7 +148,8 @@ StatusOr<DatagenResult> RunDatagen(const DatagenSpec& spec, const DatagenOptions
       todo.push_back(k);
     }
   }
-  Progress progress(opt.progress, static_cast<long>(todo.size()) * spec.frames_per_sequence);
+  ProgressBar progress(opt.progress, static_cast<long>(todo.size()) * spec.frames_per_sequence,
+                       "frames");
   if (opt.jobs == 1) {
     for (int k : todo) {
       if (Status st = datagen_internal::RenderSequence(
