@@ -59,9 +59,17 @@ class CliDatagenTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("uavtb_cli_datagen_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    const auto start = std::chrono::steady_clock::now();
-    reference_ = RunCli("datagen " + Spec() + " --out " + (dir_ / "ref").string() + " -j 2 -q");
-    reference_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  // The uninterrupted run, rendered once per process by the first test that
+  // needs it (CTest runs each test in a process of its own). Its wall time
+  // only places the random kill.
+  static const CliResult& Reference() {
+    if (reference_.exit_code < 0) {
+      const auto start = std::chrono::steady_clock::now();
+      reference_ = RunCli("datagen " + Spec() + " --out " + (dir_ / "ref").string() + " -j 2 -q");
+      reference_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return reference_;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string Spec() { return std::string(UAVTB_SOURCE_DIR) + "/examples/datagen_leader.yaml"; }
@@ -75,7 +83,7 @@ CliResult CliDatagenTest::reference_;
 double CliDatagenTest::reference_s_ = 0;
 
 TEST_F(CliDatagenTest, UninterruptedRunVerifies) {
-  ASSERT_EQ(reference_.exit_code, 0) << reference_.output;
+  ASSERT_EQ(Reference().exit_code, 0) << reference_.output;
   EXPECT_NE(reference_.output.find("200 labelled frames"), std::string::npos) << reference_.output;
   const CliResult verify = RunCli("datagen-verify " + (dir_ / "ref").string());
   EXPECT_EQ(verify.exit_code, 0) << verify.output;
@@ -83,7 +91,7 @@ TEST_F(CliDatagenTest, UninterruptedRunVerifies) {
 }
 
 TEST_F(CliDatagenTest, KilledAtARandomMomentThenResumedEqualsTheUninterruptedRun) {
-  ASSERT_EQ(reference_.exit_code, 0) << reference_.output;
+  ASSERT_EQ(Reference().exit_code, 0) << reference_.output;
   // Between 5 % and 90 % of an uninterrupted run; the moment is printed so
   // that a failure can be reproduced.
   std::random_device device;
@@ -118,7 +126,7 @@ TEST_F(CliDatagenTest, KilledAtARandomMomentThenResumedEqualsTheUninterruptedRun
 }
 
 TEST_F(CliDatagenTest, ShardsMergedEqualTheUnshardedRun) {
-  ASSERT_EQ(reference_.exit_code, 0) << reference_.output;
+  ASSERT_EQ(Reference().exit_code, 0) << reference_.output;
   std::string shards;
   for (int i = 0; i < 2; ++i) {
     const fs::path s = dir_ / ("shard" + std::to_string(i));
@@ -148,8 +156,11 @@ TEST_F(CliDatagenTest, BadInputExitsTwoWithOneMessage) {
             std::string::npos)
       << spec.output;
   EXPECT_FALSE(fs::exists(dir_ / "y"));
+  const fs::path not_a_shard = dir_ / "not_a_shard";
+  fs::create_directories(not_a_shard);
+  std::ofstream(not_a_shard / "info.json") << "{}";
   const CliResult merge = RunCli("datagen-merge --out " + (dir_ / "z").string() + " " +
-                                 (dir_ / "ref").string());
+                                 not_a_shard.string());
   EXPECT_EQ(merge.exit_code, 2);
   EXPECT_NE(merge.output.find("no shard.json"), std::string::npos) << merge.output;
   const CliResult verify = RunCli("datagen-verify " + dir_.string());
