@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "datagen_cli.h"
+#include "leader_cli.h"
 #include "uavtb/perception/metrics/mot_metrics.h"
 #include "uavtb/scenarios/coco_eval.h"
 #include "uavtb/scenarios/loader.h"
@@ -281,6 +282,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
 
   const uavtb::app::DatagenCli datagen(app);
+  const uavtb::app::LeaderCli leader(app);
 
   try {
     app.parse(argc, argv);
@@ -317,6 +319,7 @@ int main(int argc, char** argv) {
       return RunRegress(regress_options);
     }
     if (datagen.Selected()) return datagen.Run(quiet);
+    if (leader.Selected()) return leader.Run(quiet);
     if (*eval) return RunEval(eval_gt, eval_pred, eval_format, eval_iou);
     if (*tune) {
       if (tune->count("--jobs") == 0) {

@@ -32,3 +32,11 @@ target_compile_definitions(bench_leader PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE
 add_executable(bench_datagen bench_datagen.cc)
 target_link_libraries(bench_datagen PRIVATE uavtb_scenarios benchmark::benchmark uavtb_warnings)
 target_compile_definitions(bench_datagen PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+# The leader_moments pipeline per 640 x 480 frame, with per-stage times, on
+# the pipeline tests' synthetic scene.
+add_executable(bench_leader_pipeline bench_leader_pipeline.cc)
+target_link_libraries(bench_leader_pipeline PRIVATE uavtb_perception opencv_imgproc
+                                            benchmark::benchmark uavtb_warnings)
+target_include_directories(bench_leader_pipeline PRIVATE ${UAVTB_SOURCE_DIR}/tests/perception)
+target_compile_definitions(bench_leader_pipeline PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

@@ -1,6 +1,10 @@
 add_library(uavtb_perception
   src/messages.cc
   src/pipeline.cc
+  src/leader_moments_pipeline.cc
+  src/leader_moments_pipeline_options.cc
+  src/leader_moments_pipeline_search.cc
+  src/leader_moments_pipeline_segment.cc
   src/bgsub/approx_median.cc
   src/bgsub/frame_difference.cc
   src/bgsub/mixture_of_gaussians.cc

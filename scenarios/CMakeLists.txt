@@ -17,13 +17,23 @@ add_library(uavtb_scenarios
   src/datagen_spec.cc
   src/png_encode.cc
   src/gallery.cc
+  src/leader_db.cc
+  src/leader_db_foreground.cc
+  src/leader_db_io.cc
+  src/leader_eval.cc
+  src/leader_eval_chart.cc
+  src/leader_eval_query.cc
+  src/leader_eval_tables.cc
   src/injector_registry.cc
   src/loader.cc
   src/loader_airframe.cc
+  src/loader_perception.cc
   src/yaml_reader.cc
   src/builder.cc
+  src/builder_leader_table.cc
   src/scheduler.cc
   src/runner.cc
+  src/runner_link.cc
   src/recorder.cc
   src/regress.cc
   src/metrics.cc

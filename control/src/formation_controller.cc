@@ -97,6 +97,16 @@ void UpdateHeadingRate(const FormationOptions& o, const perception::LeaderEstima
   st.prev_leader_heading = leader.heading_rad;
 }
 
+// Where a leader moving at v, its velocity turning at omega (rad/s, about
+// z), is after t seconds: the integral of Rz(omega tau) v over [0, t], a
+// circular arc (a straight line for omega = 0).
+Vec3 TurningDisplacement(const Vec3& v, double omega, double t) {
+  const double angle = omega * t;
+  if (std::abs(angle) < 1e-9) return v * t;
+  const double s = std::sin(angle) / omega, c = (1.0 - std::cos(angle)) / omega;
+  return Vec3(s * v.x() - c * v.y(), c * v.x() + s * v.y(), v.z() * t);
+}
+
 }  // namespace
 
 const char* FormationModeName(FormationMode m) {
@@ -127,15 +137,20 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   // The estimate describes the leader at its stamp; bring it to now.
   const double age_s =
       std::clamp(ToSeconds(input.now - leader.stamp), 0.0, options.max_extrapolation_s);
-  const Vec3 p_leader = leader.p_world + leader.v_world * age_s;
+  // Turn anticipation: over the age the leader's velocity keeps turning at
+  // the estimated heading rate (weighted as the feed-forward below), so the
+  // leader is brought to now along an arc and its velocity turned with it.
+  const double turn_rate = options.heading_rate_ff * state.leader_heading_rate;
+  const Vec3 p_leader = leader.p_world + TurningDisplacement(leader.v_world, turn_rate, age_s);
+  const Vec3 v_leader = RotZ(turn_rate * age_s) * leader.v_world;
   const double heading = leader.heading_rad + state.leader_heading_rate * age_s;
   const Vec3 offset_world = RotZ(heading) * options.offset_leader_frame;
   const Vec3 p_des = p_leader + offset_world;
   const Vec3 e = p_des - input.ego.p_world;
   // Velocity of the desired point: the leader's, plus the offset swinging
   // with the heading rate (omega z x offset).
-  const Vec3 v_des = leader.v_world + options.heading_rate_ff * state.leader_heading_rate *
-                                          Vec3(-offset_world.y(), offset_world.x(), 0.0);
+  const Vec3 v_des = v_leader + options.heading_rate_ff * state.leader_heading_rate *
+                                    Vec3(-offset_world.y(), offset_world.x(), 0.0);
   const Vec3 e_dot = v_des - input.ego.v_world;
 
   auto command = [&](const Vec3& integral) {
@@ -158,7 +173,9 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   // Yaw towards the leader keeps it in the forward camera; too close for a
   // meaningful bearing, keep the previous yaw.
   const Vec3 to_leader = p_leader - input.ego.p_world;
-  if (to_leader.head<2>().norm() > 0.5) {
+  if (input.yaw == YawMode::kLeaderHeading) {
+    cmd.yaw_rad = WrapAngle(heading);
+  } else if (to_leader.head<2>().norm() > 0.5) {
     cmd.yaw_rad = std::atan2(to_leader.y(), to_leader.x());
   } else {
     cmd.yaw_rad = state.has_last ? state.last.yaw_rad : YawOf(input.ego.q_world_body);

@@ -66,6 +66,7 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
     run->vehicles.push_back(std::move(rt));
   }
 
+  LeaderTables tables;
   for (const auto& c : s.cameras) {
     CameraStage cam;
     cam.config = &c;
@@ -98,7 +99,10 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
       }
     }
     if (c.perception) {
-      cam.pipeline = perception::CreateColorBlobPipeline(c.perception->color_blob);
+      auto pipeline = MakePipeline(s, c, tables);
+      if (!pipeline.ok()) return pipeline.status();
+      cam.pipeline = std::move(pipeline).value();
+      cam.moments = dynamic_cast<perception::LeaderMomentsPipeline*>(cam.pipeline.get());
       cam.latency = RoundLatency(c.perception->latency_ms, step);
       cam.target_label_id = LabelIdOf(w, c.perception->target);
     }
@@ -109,12 +113,19 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
     ControllerStage ctl;
     ctl.config = &c;
     ctl.vehicle = w.VehicleIndex(c.vehicle);
+    ctl.leader_vehicle = w.VehicleIndex(c.leader);
     for (size_t i = 0; i < run->cameras.size(); ++i) {
       const auto& cam = run->cameras[i];
       if (cam.config->vehicle == c.vehicle && cam.config->name == c.camera) {
         ctl.camera_stage = static_cast<int>(i);
-        ctl.leader_vehicle = w.VehicleIndex(cam.config->perception->target);
       }
+    }
+    if (c.radio) {
+      // Each link draws from Rng(seed, "radio", "<leader>/<follower>").
+      ctl.radio.emplace(*c.radio, seed, c.leader + "/" + c.vehicle);
+      const RoundedPeriod rp = RoundPeriod(c.radio->rate_hz, step);
+      ctl.radio_schedule_id = run->scheduler->Add("radio " + c.leader + "/" + c.vehicle, rp.period);
+      ctl.radio_latency = RoundLatency(c.radio->latency_ms, step);
     }
     const RoundedPeriod p = RoundPeriod(c.rate_hz, step);
     if (p.actual_hz != p.requested_hz) {
@@ -154,9 +165,20 @@ void ApplyEvents(const Scenario& s, Tick now, RunState& run) {
         break;
       }
       case EventConfig::Type::kCameraBlackout:
-        break;  // applied per frame, see CameraBlackedOut
+      case EventConfig::Type::kRadioLoss:
+        break;  // applied per frame or message, see CameraBlackedOut and RadioLost
     }
   }
+}
+
+bool RadioLost(const Scenario& s, const std::string& vehicle, Tick now) {
+  for (const auto& e : s.events) {
+    if (e.type == EventConfig::Type::kRadioLoss && (e.vehicle.empty() || e.vehicle == vehicle) &&
+        now >= FromSeconds(e.from_s) && now < FromSeconds(e.to_s)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool CameraBlackedOut(const Scenario& s, const std::string& camera, Tick now) {

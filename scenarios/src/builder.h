@@ -3,11 +3,16 @@
 // one stage per camera (perception pipeline, delay line) and per controller.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uavtb/control/formation_controller.h"
+#include "uavtb/control/gimbal.h"
+#include "uavtb/control/leader_link.h"
+#include "uavtb/perception/leader_moments_pipeline.h"
 #include "uavtb/perception/pipeline.h"
 #include "uavtb/render/inject/injector.h"
 #include "uavtb/render/inject/subframes.h"
@@ -31,6 +36,8 @@ struct CameraStage {
   std::unique_ptr<render::WorldSubframeSource> subframes;
   // Perception (optional).
   std::unique_ptr<perception::LeaderPipeline> pipeline;
+  // The same pipeline when it is leader_moments (its stage times), else null.
+  perception::LeaderMomentsPipeline* moments = nullptr;
   Tick latency = 0;
   int target_label_id = 0;  // labels/metrics only
   DelayLine<perception::LeaderEstimate> estimates;
@@ -42,9 +49,17 @@ struct CameraStage {
 struct ControllerStage {
   const ControllerConfig* config = nullptr;
   int vehicle = -1;
-  int camera_stage = -1;    // index into RunState::cameras
-  int leader_vehicle = -1;  // the camera's target (metrics only)
+  int camera_stage = -1;    // index into RunState::cameras; -1: radio only
+  int leader_vehicle = -1;  // the vehicle it follows (radio sender; metrics)
   int schedule_id = -1;
+  // The leader's radio (source radio or both): the sender's model, its
+  // schedule, and the messages on their way (visible after the latency).
+  std::optional<control::RadioLink> radio;
+  int radio_schedule_id = -1;
+  Tick radio_latency = 0;
+  DelayLine<control::RadioMessage> radio_messages;
+  // The gimbal's pan and tilt (config->gimbal set).
+  control::GimbalState gimbal;
   control::FormationState state;
   control::VelocityCommand command;
   perception::LeaderEstimate last_estimate;
@@ -68,6 +83,27 @@ struct RunState {
 };
 
 StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& scenario, std::uint64_t seed);
+
+// Silhouettes of a leader airframe at the poses of a table grid, and the
+// tables built from them, shared by the cameras of one run.
+struct LeaderViews {
+  std::vector<perception::PoseAngles> poses;
+  std::vector<cv::Mat> masks;     // CV_8UC1, 255 on the leader, cropped to it
+  std::vector<double> areas_px;  // coverage-weighted areas (CutLeaderSilhouette)
+};
+struct LeaderTables {
+  std::map<std::string, LeaderViews> views;
+  std::map<std::string, std::shared_ptr<const perception::PoseTable>> tables;
+};
+
+// Camera `c`'s perception pipeline (c.perception set). For leader_moments
+// its tables: loaded from db_file, or rendered (builder_leader_table.cc).
+StatusOr<std::unique_ptr<perception::LeaderPipeline>> MakePipeline(const Scenario& s,
+                                                                   const CameraConfig& c,
+                                                                   LeaderTables& cache);
+
+// True while a radio_loss event covers receiver `vehicle` at `now`.
+bool RadioLost(const Scenario& scenario, const std::string& vehicle, Tick now);
 
 // Applies the scenario's time-triggered events due at tick `now`.
 void ApplyEvents(const Scenario& scenario, Tick now, RunState& run);

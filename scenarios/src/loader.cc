@@ -12,6 +12,7 @@
 
 #include "injector_registry.h"
 #include "loader_airframe.h"
+#include "loader_perception.h"
 #include "option_fields.h"
 #include "yaml_reader.h"
 
@@ -320,26 +321,37 @@ class Parser {
         }
       }
     }
-    if (auto block = m->Get("perception")) {
-      if (c.ir && !doc_.failed()) {
-        block->Fail("perception pipeline color_blob needs a colour camera (mode: rgb)");
-      }
-      c.perception = ParsePerception(*block, c);
-    }
+    if (auto block = m->Get("perception")) c.perception = ParsePerception(*block, c);
     s_.cameras.push_back(std::move(c));
   }
 
   PerceptionConfig ParsePerception(const Value& block, const CameraConfig& camera) {
     PerceptionConfig p;
-    const std::optional<Map> m =
-        Map::Open(block, {"pipeline", "latency_ms", "target", "detector", "tracker"}, {"target"});
+    Keys allowed = {"pipeline", "latency_ms", "target", "detector", "tracker"};
+    allowed.insert(allowed.end(), LeaderMomentsKeys().begin(), LeaderMomentsKeys().end());
+    const std::optional<Map> m = Map::Open(block, allowed, {"target"});
     if (!m) return p;
-    m->ReadChoice("pipeline", p.pipeline, {"color_blob"}, "perception pipeline");
+    m->ReadChoice("pipeline", p.pipeline, {"color_blob", "leader_moments"}, "perception pipeline");
     m->Read("latency_ms", p.latency_ms, kNonNegative);
     p.target = ReadVehicleRef(*m->Get("target"));
     if (!doc_.failed() && p.target == camera.vehicle) {
       m->Get("target")->Fail("target must be a vehicle other than the camera's own ('" +
                              camera.vehicle + "')");
+    }
+    // Each pipeline's own keys; `tracker` (the Kalman filter) is shared.
+    const bool moments = p.pipeline == "leader_moments";
+    const Keys& foreign = moments ? Keys{"detector"} : LeaderMomentsKeys();
+    for (const std::string_view key : foreign) {
+      if (m->Has(key) && !doc_.failed()) {
+        m->Get(key)->Fail("key '" + std::string(key) + "' is not used by pipeline " + p.pipeline);
+      }
+    }
+    if (moments) {
+      ReadLeaderMoments(*m, base_dir_, p.leader_moments);
+      return p;
+    }
+    if (camera.ir && !doc_.failed()) {
+      block.Fail("perception pipeline color_blob needs a colour camera (mode: rgb)");
     }
     perception::ColorBlobPipelineOptions& o = p.color_blob;
     ReadFields(*m, "detector", kDetectorFields, o.detector);
@@ -351,9 +363,11 @@ class Parser {
   }
 
   void ParseController(const Value& item) {
-    const std::optional<Map> m = Map::Open(
-        item, {"type", "vehicle", "camera", "rate_hz", "offset", "gains", "limits", "lost"},
-        {"vehicle", "camera"});
+    const std::optional<Map> m =
+        Map::Open(item,
+                  {"type", "vehicle", "camera", "leader", "source", "radio", "gimbal", "rate_hz",
+                   "offset", "gains", "limits", "lost"},
+                  {"vehicle"});
     if (!m) return;
     ControllerConfig c;
     c.line = item.line();
@@ -371,18 +385,8 @@ class Parser {
                    "); a vehicle with a controller must not also have one");
       return;
     }
-    const Value camera = *m->Get("camera");
-    c.camera = camera.AsString().value_or("");
-    const CameraConfig* cam = FindCamera(c.vehicle, c.camera);
-    if (!doc_.failed() && !cam) {
-      camera.Fail("camera '" + c.camera + "' is not defined on vehicle '" + c.vehicle + "'" +
-                  SuggestionSuffix(c.camera, Views(CameraNamesOn(c.vehicle))));
-      return;
-    }
-    if (!doc_.failed() && !cam->perception) {
-      camera.Fail("camera '" + c.vehicle + "/" + c.camera + "' has no perception block");
-      return;
-    }
+    ReadLeaderLink(*m, c);
+    if (!ParseControllerLeader(*m, c)) return;
     ReadRate(*m, "rate_hz", c.rate_hz);
     m->Read("offset", c.formation.offset_leader_frame);
     ReadFields(*m, "gains", kGainFields, c.formation);
@@ -394,8 +398,44 @@ class Parser {
     s_.controllers.push_back(std::move(c));
   }
 
+  // The camera (required unless the controller follows the radio alone)
+  // and the leader it follows (the camera's target; required without one).
+  bool ParseControllerLeader(const Map& m, ControllerConfig& c) {
+    const bool radio_only = c.source == control::LeaderSource::kRadio;
+    if (const std::optional<Value> camera = m.Get("camera")) {
+      c.camera = camera->AsString().value_or("");
+      const CameraConfig* cam = FindCamera(c.vehicle, c.camera);
+      if (!doc_.failed() && !cam) {
+        camera->Fail("camera '" + c.camera + "' is not defined on vehicle '" + c.vehicle + "'" +
+                     SuggestionSuffix(c.camera, Views(CameraNamesOn(c.vehicle))));
+        return false;
+      }
+      if (!doc_.failed() && !cam->perception && !radio_only) {
+        camera->Fail("camera '" + c.vehicle + "/" + c.camera + "' has no perception block");
+        return false;
+      }
+      if (!doc_.failed() && cam->perception) c.leader = cam->perception->target;
+    } else if (!radio_only || c.gimbal) {
+      doc_.Fail(m.self().line(), m.self().path() + ".camera", "required key is missing");
+      return false;
+    }
+    if (const std::optional<Value> leader = m.Get("leader")) {
+      const std::string name = ReadVehicleRef(*leader);
+      if (!doc_.failed() && !c.leader.empty() && name != c.leader) {
+        leader->Fail("leader '" + name + "' is not the camera's target ('" + c.leader + "')");
+      }
+      c.leader = name;
+    } else if (c.leader.empty() && !doc_.failed()) {
+      doc_.Fail(m.self().line(), m.self().path() + ".leader", "required key is missing");
+    }
+    if (!doc_.failed() && c.leader == c.vehicle) {
+      m.Get("leader")->Fail("leader must be a vehicle other than the controller's own");
+    }
+    return !doc_.failed();
+  }
+
   void ParseEvent(const Value& item) {
-    const Keys types = {"path_change", "camera_blackout", "leader_loss"};
+    const Keys types = {"path_change", "camera_blackout", "leader_loss", "radio_loss"};
     const std::optional<Value> type_value = item.Peek("type");
     if (!type_value) {
       // Reports "not a mapping" or the missing key.
@@ -430,6 +470,24 @@ class Parser {
         e.camera = ReadCameraRef(*m->Get("camera"));
       } else {
         e.vehicle = ReadVehicleRef(*m->Get("vehicle"));
+      }
+      m->Read("from", e.from_s, Range{0, s_.duration_s, false, true});
+      m->Read("to", e.to_s, Closed(0, s_.duration_s));
+      if (!doc_.failed() && e.to_s <= e.from_s) {
+        m->Get("to")->Fail("to must be > from (" + FormatNumber(e.from_s) + "), got " +
+                           FormatNumber(e.to_s));
+      }
+    } else if (type == "radio_loss") {
+      e.type = EventConfig::Type::kRadioLoss;
+      const std::optional<Map> m =
+          Map::Open(item, {"type", "vehicle", "from", "to"}, {"from", "to"});
+      if (!m) return;
+      if (const std::optional<Value> vehicle = m->Get("vehicle")) {
+        e.vehicle = ReadVehicleRef(*vehicle);
+        const ControllerConfig* c = doc_.failed() ? nullptr : FindController(e.vehicle);
+        if (!doc_.failed() && (c == nullptr || !c->radio)) {
+          vehicle->Fail("vehicle '" + e.vehicle + "' receives no radio (no controller with a radio block)");
+        }
       }
       m->Read("from", e.from_s, Range{0, s_.duration_s, false, true});
       m->Read("to", e.to_s, Closed(0, s_.duration_s));
@@ -602,7 +660,7 @@ const std::vector<std::string>& KnownMetrics() {
   static const std::vector<std::string> kMetrics = {
       "formation_error_rms",   "formation_error_max",   "longest_lost_s",
       "time_lost_s",           "time_tracked_fraction", "range_error_rms",
-      "bearing_error_rms_deg", "final_formation_error"};
+      "bearing_error_rms_deg", "final_formation_error", "turn_detection_delay_s"};
   return kMetrics;
 }
 

@@ -2,6 +2,7 @@
 // (metrics only, never fed back). Names are the ones docs/scenarios.md lists.
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "uavtb/perception/messages.h"
@@ -9,6 +10,36 @@
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
+
+// Delay between a leader turn and the follower noticing it: the time from
+// the leader's true yaw first differing by kThresholdDeg from its value
+// before the turn to the follower's estimated leader heading first differing
+// by kThresholdDeg, the same way, from the estimate at that time. "Before
+// the turn" is the start of the last kSteady_s window over which the true
+// yaw stayed within kSteadyBandDeg. A turn whose estimate never gets there
+// before the yaw is steady again counts the whole time it took.
+class TurnDetector {
+ public:
+  static constexpr double kThresholdDeg = 6.0;
+  static constexpr double kSteadyBandDeg = 1.0;
+  static constexpr double kSteady_s = 2.0;
+
+  void Add(double t_s, double true_yaw_rad, double est_heading_rad, bool est_valid);
+  const std::vector<double>& delays_s() const { return delays_; }
+
+ private:
+  enum class Phase { kWaiting, kArmed, kTurning };
+  Phase phase_ = Phase::kWaiting;
+  bool started_ = false, est_started_ = false;
+  double true_last_ = 0, true_unwrapped_ = 0, est_last_ = 0, est_unwrapped_ = 0;
+  double anchor_true_ = 0, anchor_est_ = 0, turn_t_ = 0, sign_ = 1;
+  struct Sample {
+    double t, yaw, est;  // unwrapped
+    bool est_valid;
+  };
+  std::deque<Sample> window_;  // the last kSteady_s
+  std::vector<double> delays_;
+};
 
 class MetricsAccumulator {
  public:
@@ -21,6 +52,9 @@ class MetricsAccumulator {
   // A perception update with a measurement: estimated vs true range/bearing.
   void AddRange(double estimated_m, double true_m);
   void AddBearing(double error_deg);
+  // The leader's true yaw and the follower's estimate of its heading (valid:
+  // an estimate that is not lost) at time t, for turn_detection_delay_s.
+  void AddHeading(double t_s, double true_yaw_rad, double est_heading_rad, bool est_valid);
 
   std::vector<MetricValue> Finish() const;
 
@@ -31,11 +65,14 @@ class MetricsAccumulator {
   double lost_total_s_ = 0, lost_run_s_ = 0, lost_longest_s_ = 0, tracked_s_ = 0, time_s_ = 0;
   double range_sq_ = 0, bearing_sq_ = 0;
   long range_n_ = 0, bearing_n_ = 0;
+  TurnDetector turns_;
 };
 
 // Combines per-follower metrics: the worst follower decides (largest error
 // and lost time, smallest tracked fraction). A metric without samples is NaN
-// (null in report.json), so an expectation on it fails.
+// (null in report.json), so an expectation on it fails; except that a
+// follower whose leader never turned leaves turn_detection_delay_s to the
+// others.
 std::vector<MetricValue> WorstOf(const std::vector<MetricsAccumulator>& followers);
 
 // Checks each expectation against the metrics (a missing metric fails).

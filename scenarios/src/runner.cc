@@ -12,6 +12,7 @@
 #include "metrics.h"
 #include "recorder.h"
 #include "report.h"
+#include "runner_link.h"
 #include "run_plots.h"
 #include "stage_timer.h"
 #include "uavtb/core/atomic_file.h"
@@ -289,19 +290,26 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
 
     for (size_t k = 0; k < run.controllers.size(); ++k) {
       ControllerStage& ctl = run.controllers[k];
+      SendRadio(s, run, t, ctl);
       if (!run.scheduler->Due(ctl.schedule_id, t)) continue;
       StageTimer::Scope scope(timer, "control");
-      const LeaderEstimate* e = run.cameras[ctl.camera_stage].estimates.Latest(t);
       control::FormationInput in;
       in.now = t;
       in.ego = w.EgoState(ctl.vehicle);
-      if (e) in.leader = *e;
-      ctl.has_estimate = e != nullptr;
+      // A gimballed camera stays on the leader whatever the nose does.
+      if (ctl.config->gimbal) in.yaw = control::YawMode::kLeaderHeading;
+      const std::optional<LeaderEstimate> vision = VisionEstimate(run, ctl, t);
+      const std::optional<LeaderEstimate> radio = RadioEstimate(ctl, t);
+      in.leader = control::SelectLeader(ctl.config->source, vision, radio);
+      ctl.has_estimate = ctl.config->source == control::LeaderSource::kVision  ? vision.has_value()
+                         : ctl.config->source == control::LeaderSource::kRadio ? radio.has_value()
+                                                                               : vision || radio;
       ctl.last_estimate = in.leader;
       const double dt = ToSeconds(run.scheduler->period(ctl.schedule_id));
       ctl.command = control::ComputeFormation(ctl.config->formation, in, ctl.state, dt);
       run.vehicles[ctl.vehicle].autopilot->SetVelocitySetpoint(ctl.command.v_world,
                                                                ctl.command.yaw_rad);
+      if (Status st = SteerCamera(run, ctl, in, dt); !st.ok()) return Internal(st);
       // The period after the last tick is not simulated, so it is not counted.
       if (t < end) metrics[k].AddTrackState(in.leader.state, dt);
     }
@@ -329,6 +337,8 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
         const Vec3 rel_est = e.p_world - f.p_world;
         const Vec3 err = TrueFormationError(w, ctl);
         metrics[k].AddFormation(ToSeconds(t), err.norm());
+        metrics[k].AddHeading(ToSeconds(t), YawOf(l.q_world_body), e.heading_rad,
+                              ctl.has_estimate && e.state != TrackState::kLost);
         const auto& c = ctl.command;
         row.insert(row.end(), {rel_true.x(),
                                rel_true.y(),

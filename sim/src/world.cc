@@ -375,6 +375,28 @@ bool World::visible(int label_id) const {
   return label_id >= 1 && label_id <= static_cast<int>(visible_.size()) && visible_[label_id - 1];
 }
 
+Status World::SetCameraMount(int v, const std::string& camera, const Vec3& rpy_deg) {
+  if (v < 0 || v >= num_vehicles()) {
+    return Status::Error("SetCameraMount: no vehicle " + std::to_string(v));
+  }
+  VehicleSpec& vehicle = spec_.vehicles[v];
+  const int id = CameraId(vehicle.name, camera);
+  for (CameraMount& mount : vehicle.cameras) {
+    if (mount.name != camera || id < 0) continue;
+    mount.rpy_deg = rpy_deg;
+    const Quat q = CameraQuatInBody(rpy_deg);
+    mjtNum* quat = model_->cam_quat + 4 * id;
+    quat[0] = q.w();
+    quat[1] = q.x();
+    quat[2] = q.y();
+    quat[3] = q.z();
+    mj_camlight(model_.get(), data_.get());  // cam_xpos / cam_xmat of the current state
+    return Status::Ok();
+  }
+  return Status::Error("SetCameraMount: vehicle '" + vehicle.name + "' has no camera '" + camera +
+                       "'");
+}
+
 int World::CameraId(const std::string& vehicle, const std::string& camera) const {
   return mj_name2id(model_.get(), mjOBJ_CAMERA, (vehicle + "/" + camera).c_str());
 }

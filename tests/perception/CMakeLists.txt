@@ -19,3 +19,8 @@ uavtb_add_test(leader_test
           mean_shift_tracker_test.cc pose_table_test.cc
   LIBS uavtb_perception opencv_imgproc
   LABELS unit)
+# The leader_moments pipeline (stabilise, background subtraction, blob,
+# identification, mean shift, pose look-up) on synthetic panning frames.
+uavtb_add_test(leader_moments_test SOURCES leader_moments_pipeline_test.cc
+  LIBS uavtb_perception opencv_imgproc LABELS unit)
+target_include_directories(leader_moments_test PRIVATE ${UAVTB_SOURCE_DIR}/perception/src)

@@ -22,3 +22,14 @@ uavtb_add_test(datagen_test SOURCES datagen_test.cc png_encode_test.cc
 target_include_directories(datagen_test PRIVATE ${CMAKE_SOURCE_DIR}/scenarios/src)
 # COCO detection metrics (uavtb eval --format coco).
 uavtb_add_test(coco_eval_test SOURCES coco_eval_test.cc LIBS uavtb_scenarios LABELS unit)
+# leader-db and eval-leader on a reduced grid (docs/leader.md).
+uavtb_add_test(leader_db_test SOURCES leader_db_test.cc
+  LIBS uavtb_scenarios opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json LABELS scenario)
+target_compile_definitions(leader_db_test PRIVATE UAVTB_CLI="$<TARGET_FILE:uavtb>")
+add_dependencies(leader_db_test uavtb)
+# The leader_moments pipeline in the closed loop: its keys, the shipped
+# topology, formation from the camera against the radio alone, and the turn
+# detection metric.
+uavtb_add_test(leader_loop_test SOURCES leader_loop_test.cc leader_loop_run_test.cc turn_metric_test.cc
+  LIBS uavtb_scenarios opencv_imgproc LABELS scenario)
+target_include_directories(leader_loop_test PRIVATE ${CMAKE_SOURCE_DIR}/scenarios/src)

@@ -247,10 +247,11 @@ TEST(ShippedScenariosTest, BlackoutCoversTheNoseCameraAndExpectsTheTrackLost) {
 
 TEST(KnownMetricsTest, ListsTheDocumentedMetricsOnce) {
   const std::vector<std::string>& m = KnownMetrics();
-  EXPECT_EQ(m.size(), 8u);
+  EXPECT_EQ(m.size(), 9u);
   for (const char* name : {"formation_error_rms", "formation_error_max", "longest_lost_s",
                            "time_lost_s", "time_tracked_fraction", "range_error_rms",
-                           "bearing_error_rms_deg", "final_formation_error"}) {
+                           "bearing_error_rms_deg", "final_formation_error",
+                           "turn_detection_delay_s"}) {
     EXPECT_EQ(std::count(m.begin(), m.end(), name), 1) << name;
   }
   const std::string docs = ReadFile(kSourceDir / "docs" / "scenarios.md");

@@ -1,8 +1,10 @@
 // Formation controller: keeps the follower at an offset expressed in the
 // estimated leader's heading frame, from estimates alone (no ground truth).
 //
-//   p_leader = p_est + v_est * age,  psi = psi_est + omega * age
-//              (the estimate brought from its stamp to `now`, age <= max_extrapolation_s)
+//   p_leader = p_est + int_0^age Rz(w tau) v_est dtau,  v_leader = Rz(w age) v_est,
+//   psi = psi_est + omega * age,  w = heading_rate_ff * omega
+//              (the estimate brought from its stamp to `now` along the arc the
+//              turning leader flies, age <= max_extrapolation_s)
 //   p_des = p_leader + Rz(psi) * offset
 //   v_des = v_leader + heading_rate_ff * omega * z x (Rz(psi) * offset)
 //              (velocity of the desired point; omega is the leader's heading
@@ -10,7 +12,8 @@
 //   v_cmd = kff * v_des + kp * e + ki * ∫e + kd * de/dt,  e = p_des - p_follower
 //   de/dt = v_des - v_follower (from filtered estimates and the ego velocity,
 //           never a difference of the noisy position estimate)
-//   yaw_cmd = bearing from follower to the estimated leader (keeps it in view)
+//   yaw_cmd = bearing from follower to the estimated leader (keeps it in view),
+//             or the leader's heading psi (YawMode::kLeaderHeading)
 //
 // The omega term matters with a long trailing offset: at 20 m, a leader
 // turning at 15 deg/s moves the desired point sideways at 5 m/s, which the
@@ -58,10 +61,18 @@ struct FormationOptions {
 enum class FormationMode { kFollowing, kCoasting, kLostHold, kLostHover };
 const char* FormationModeName(FormationMode m);
 
+// Where the follower points its nose: at the leader, which keeps it in a
+// fixed forward camera; or along the leader's estimated heading, flying the
+// formation's heading, when a gimbal keeps the camera on the leader (a
+// follower that faces its leader flies crabbed beside a lateral offset, and
+// whoever follows it sees it turned).
+enum class YawMode { kFaceLeader, kLeaderHeading };
+
 struct FormationInput {
   Tick now = 0;
   perception::LeaderEstimate leader;  // latest available estimate (zero-order hold)
   VehicleState ego;                   // follower's own state
+  YawMode yaw = YawMode::kFaceLeader;
 };
 
 struct VelocityCommand {

@@ -20,6 +20,11 @@ class LeaderPipeline {
   virtual LeaderEstimate Process(const render::Frame& frame, const VehicleState& ego) = 0;
   // Detections of the last Process call (for overlays).
   virtual const Detections& last_detections() const = 0;
+  // Where the formation topology puts the leader now (world frame): the
+  // follower's prescribed offset applied backwards from its own pose. A
+  // prior, not a measurement; pipelines that search a window around it
+  // (leader_moments, leader_moments_pipeline.h) use it, others ignore it.
+  virtual void SetExpectedLeader(const Vec3& /*p_world*/) {}
 };
 
 // "color_blob": ColorBlob detector + LeaderTracker.

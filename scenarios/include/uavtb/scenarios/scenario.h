@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "uavtb/control/formation_controller.h"
+#include "uavtb/control/gimbal.h"
+#include "uavtb/control/leader_link.h"
 #include "uavtb/core/types.h"
+#include "uavtb/perception/leader_moments_pipeline.h"
 #include "uavtb/perception/pipeline.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/render/inject/lens_distortion.h"
@@ -39,11 +42,26 @@ struct VehicleConfig {
   int line = 0;                     // source line, for messages
 };
 
+// pipeline: leader_moments (docs/scenarios.md, leader_moments): which stages
+// run, where the pose/identification tables come from, and the options.
+struct LeaderMomentsConfig {
+  std::string identify = "zernike";  // none | hu | crm | zernike
+  std::string pose = "zernike_lut";  // none | hu_lut | crm_lut | zernike_lut
+  // The tables: 1 or 2 (Database-1 / -2 grids, rendered at build time from
+  // the target's airframe), or a PoseTable file (db_file set, grid 0).
+  int db_grid = 2;
+  std::filesystem::path db_file;
+  double db_range_m = 0;  // range of the built renders; 0: the controller offset's length
+  perception::LeaderMomentsOptions options;
+  bool needs_table() const { return identify != "none" || pose != "none"; }
+};
+
 struct PerceptionConfig {
-  std::string pipeline = "color_blob";
-  double latency_ms = 30.0;  // declared compute latency
-  std::string target;        // vehicle the pipeline looks for (labels/metrics only)
+  std::string pipeline = "color_blob";  // color_blob | leader_moments
+  double latency_ms = 30.0;             // declared compute latency
+  std::string target;  // vehicle the pipeline looks for (labels/metrics only)
   perception::ColorBlobPipelineOptions color_blob;
+  LeaderMomentsConfig leader_moments;
 };
 
 // The options of one injector type (docs/injectors.md); the alternative held
@@ -83,18 +101,23 @@ struct CameraConfig {
 struct ControllerConfig {
   std::string type = "formation";
   std::string vehicle;  // the vehicle it flies
-  std::string camera;   // camera whose perception feeds it ("nose" on that vehicle)
+  std::string camera;   // camera whose perception feeds it ("nose" on that vehicle); empty: radio only
+  std::string leader;   // the vehicle it follows (the camera's target, or the radio's sender)
   double rate_hz = 50.0;
   control::FormationOptions formation;
+  // What it follows: the camera's estimate, the leader's radio messages, or both.
+  control::LeaderSource source = control::LeaderSource::kVision;
+  std::optional<control::RadioOptions> radio;    // required unless source is vision
+  std::optional<control::GimbalOptions> gimbal;  // steers `camera` towards the expected leader
   int line = 0;
 };
 
 struct EventConfig {
-  enum class Type { kPathChange, kCameraBlackout, kLeaderLoss };
+  enum class Type { kPathChange, kCameraBlackout, kLeaderLoss, kRadioLoss };
   Type type = Type::kPathChange;
   double at_s = 0;              // path_change
-  double from_s = 0, to_s = 0;  // camera_blackout, leader_loss
-  std::string vehicle;          // path_change, leader_loss
+  double from_s = 0, to_s = 0;  // camera_blackout, leader_loss, radio_loss
+  std::string vehicle;          // path_change, leader_loss; radio_loss: the receiver (empty: all)
   std::string camera;           // camera_blackout: "<vehicle>/<camera>"
   std::vector<sim::Waypoint> path;
   int line = 0;

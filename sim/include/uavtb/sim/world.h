@@ -200,6 +200,13 @@ class World {
   // world camera), -1 if unknown.
   int CameraId(const std::string& vehicle, const std::string& camera) const;
   const std::vector<CameraMount>& world_cameras() const { return spec_.world_cameras; }
+  // Turns camera `camera` of vehicle v to the mount angles rpy_deg (the
+  // CameraMount convention; position, field of view and size stay): a
+  // pan/tilt gimbal driven between steps. The MuJoCo camera and
+  // vehicle_spec(v).cameras change together, so renders, labels and the
+  // frames' CameraModel agree from the next render on. Errors: no such
+  // vehicle or camera.
+  Status SetCameraMount(int v, const std::string& camera, const Vec3& rpy_deg);
 
   // Ground-truth pose of an object's root body (labels and metrics only).
   Vec3 ObjectPosition(int label_id) const;

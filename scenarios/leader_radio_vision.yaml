@@ -1,0 +1,67 @@
+# The leader's path over a radio, and over the camera: vision alone: the follower never listens to the radio, so the loss does not touch it.
+# The leader (a 2 m hexarotor, as in leader_moments.yaml) broadcasts its
+# navigation state at 5 Hz, 100 ms late, with 0.5 m of slowly wandering
+# relative GNSS error and 0.2 m of noise; from 12 s the link fades for 1 s
+# every 8 s, and from 45 s on it is lost (a radio_loss event). The three
+# files leader_radio_{vision,radio,both}.yaml differ only in the
+# controller's source. Keys: docs/scenarios.md.
+name: leader_radio_vision
+description: formation from the camera alone (the radio fades and is lost, unheard)
+tags: [slow]
+seed: 1
+duration: 75
+physics_dt: 0.002
+metrics_after: 10
+world: open_field.xml
+vehicle_template: quadrotor.xml
+
+vehicles:
+  - name: leader
+    start: {position: [0, 0, 30], yaw_deg: 0}
+    livery: [1.0, 0.35, 0.0]
+    airframe: {class: hexa_550, size_m: 2.0}
+    autopilot: {turn_radius_m: 40}   # coordinated turns instead of sharp corners
+    path:
+      - {position: [150, 0, 30], speed: 6}
+      - {position: [270, 120, 30], speed: 6}
+      - {position: [560, 40, 30], speed: 6}   # beyond the run: the leader never stops
+  - name: follower
+    start: {position: [-20, 0, 27], yaw_deg: 0}
+    livery: [0.2, 0.4, 0.85]
+
+cameras:
+  - name: nose
+    vehicle: follower
+    mount: {position: [0.15, 0, 0], rpy_deg: [0, 3, 0]}
+    fovy_deg: 60
+    width: 640
+    height: 480
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: leader
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+
+controllers:
+  - type: formation
+    vehicle: follower
+    camera: nose
+    source: vision
+    rate_hz: 50
+    offset: [-20, 0, -3]
+    gains: {kp: 0.6, ki: 0.02, kd: 0.1, kff: 1.0}
+    limits: {integrator: 2.0, max_speed: 12, max_climb: 3}
+    lost: {hold_s: 2}
+    gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}
+
+expectations:
+  - {metric: formation_error_max, max: 2.0}
+  - {metric: longest_lost_s, max: 0.5}
+
+output: {video: true, record_rate_hz: 50, video_camera: follower/nose}

@@ -1,0 +1,144 @@
+# The six-vehicle topology of Mandava, Regentova and Selvaraj (their Fig. 1):
+# vehicle 1 leads; 2 and 3 follow 1, 4 follows 2, 5 and 6 follow 3, each
+# watching its own leader through a gimballed camera and the leader_moments
+# pipeline (approximate median, Zernike identification against a table of
+# its own leader's airframe, mean shift, Zernike pose look-up), 18 m behind,
+# 0 to 12 m to the side and 3 m below it; the offsets keep every leader
+# clear of the vehicles behind it in its follower's view (a leader straight
+# in front of its own leader would merge with it). Every vehicle is a
+# different multirotor class with its own livery, so a follower's table
+# knows only its own leader, and the topology's expected position picks it
+# when two look alike. Vehicle 1 flies east for 33 s, turns 45 degrees left,
+# and after 40 s more 45 degrees right again, over 120 s.
+# Keys: docs/scenarios.md.
+name: six_vehicle_topology
+description: the paper's Fig. 1 topology (2,3 follow 1; 4 follows 2; 5,6 follow 3) from cameras alone, 120 s, two turns
+tags: [slow]
+seed: 1
+duration: 120
+physics_dt: 0.002
+metrics_after: 10
+world: open_field.xml
+vehicle_template: quadrotor.xml
+
+vehicles:
+  - name: v1
+    start: {position: [0, 0, 36], yaw_deg: 0}
+    livery: [1.0, 0.35, 0.0]
+    airframe: {class: octo_1000, size_m: 2.0}
+    autopilot: {turn_radius_m: 40}
+    path:
+      - {position: [200, 0, 36], speed: 6}
+      - {position: [380, 180, 36], speed: 6}
+      - {position: [900, 180, 36], speed: 6}   # beyond the run: v1 never stops
+  - name: v2
+    start: {position: [-18, 12, 33], yaw_deg: 0}
+    livery: [0.85, 0.1, 0.1]
+    airframe: {class: hexa_550, size_m: 2.0}
+  - name: v3
+    start: {position: [-18, -12, 33], yaw_deg: 0}
+    livery: [0.55, 0.1, 0.75]
+    airframe: {class: quad_h_cine, size_m: 2.0}
+  - name: v4
+    start: {position: [-36, 12, 30], yaw_deg: 0}
+    livery: [0.1, 0.45, 0.15]
+    airframe: {class: hexa_y6_coax, size_m: 2.0}
+  - name: v5
+    start: {position: [-36, -6, 30], yaw_deg: 0}
+    livery: [0.5, 0.25, 0.05]
+    airframe: {class: octo_x8_coax, size_m: 2.0}
+  - name: v6
+    start: {position: [-36, -18, 30], yaw_deg: 0}
+    livery: [0.6, 0.05, 0.25]
+    airframe: {class: quad_x_450, size_m: 2.0}
+
+cameras:
+  - name: nose
+    vehicle: v2
+    mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: v1
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+  - name: nose
+    vehicle: v3
+    mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: v1
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+  - name: nose
+    vehicle: v4
+    mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: v2
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+  - name: nose
+    vehicle: v5
+    mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: v3
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+  - name: nose
+    vehicle: v6
+    mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
+    rate_hz: 15
+    perception:
+      pipeline: leader_moments
+      latency_ms: 30
+      target: v3
+      bgsub: approx_median
+      identify: zernike
+      track: meanshift
+      pose: zernike_lut
+      db: 2
+      tracker: {leader_span_m: 2.0}
+
+controllers:
+  - {type: formation, vehicle: v2, camera: nose, offset: [-18, 12, -3],
+     gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
+  - {type: formation, vehicle: v3, camera: nose, offset: [-18, -12, -3],
+     gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
+  - {type: formation, vehicle: v4, camera: nose, offset: [-18, 0, -3],
+     gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
+  - {type: formation, vehicle: v5, camera: nose, offset: [-18, 6, -3],
+     gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
+  - {type: formation, vehicle: v6, camera: nose, offset: [-18, -6, -3],
+     gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
+
+expectations:
+  - {metric: formation_error_rms, max: 2.0}     # the worst follower
+  - {metric: turn_detection_delay_s, max: 1.0}  # the worst follower and turn
+  - {metric: longest_lost_s, max: 1.0}
+
+output: {video: true, record_rate_hz: 25, video_camera: v4/nose}

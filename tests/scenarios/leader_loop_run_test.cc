@@ -1,0 +1,60 @@
+// Closed-loop runs of the leader_moments scenarios, shortened: the camera
+// keeps the formation through a turn (and notices the turn in time), while
+// the radio alone, fading for 1 s every 8 s and then lost, does not; camera
+// and radio together keep it after the loss.
+#include <gtest/gtest.h>
+
+#include "uavtb/scenarios/loader.h"
+#include "uavtb/scenarios/runner.h"
+#include "uavtb/sim/world.h"
+
+namespace uavtb::scenarios {
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(UAVTB_SOURCE_DIR) / "scenarios";
+
+RunResult RunToEnd(const Scenario& s) {
+  RunOptions options;
+  options.write_outputs = false;
+  const int warnings_before = sim::MujocoWarningCount();
+  auto r = RunScenario(s, options);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(sim::MujocoWarningCount(), warnings_before) << "MuJoCo warned during the run";
+  return r.ok() ? r.value() : RunResult{};
+}
+
+Scenario Load(const std::string& file, double duration_s) {
+  auto s = LoadScenarioFile(kScenarios / file);
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  Scenario out = s.value();
+  out.duration_s = duration_s;
+  return out;
+}
+
+TEST(LeaderLoopRunTest, CameraHoldsTheFormationThroughATurnAndSeesItInTime) {
+  // The first 35 s: the straight leg and the 45 degree left turn.
+  const RunResult r = RunToEnd(Load("leader_moments.yaml", 35));
+  EXPECT_LE(*r.Metric("formation_error_rms"), 1.0);
+  EXPECT_LE(*r.Metric("formation_error_max"), 2.0);
+  EXPECT_LE(*r.Metric("turn_detection_delay_s"), 1.0);
+  EXPECT_LE(*r.Metric("longest_lost_s"), 0.5);
+}
+
+TEST(LeaderLoopRunTest, RadioAloneLosesTheFormationCameraAndRadioKeepIt) {
+  const RunResult radio = RunToEnd(Load("leader_radio_radio.yaml", 60));
+  EXPECT_GT(*radio.Metric("formation_error_max"), 2.0);
+  // Both, shortened: the loss at 45 s moved to 25 s.
+  Scenario both = Load("leader_radio_both.yaml", 40);
+  for (EventConfig& e : both.events) {
+    if (e.type == EventConfig::Type::kRadioLoss) {
+      e.from_s = 25;
+      e.to_s = 40;
+    }
+  }
+  const RunResult r = RunToEnd(both);
+  EXPECT_LE(*r.Metric("formation_error_max"), 2.0);
+  EXPECT_LE(*r.Metric("longest_lost_s"), 0.5);
+}
+
+}  // namespace
+}  // namespace uavtb::scenarios
