@@ -1,7 +1,7 @@
 # A small labelled dataset of the leader seen from the follower's nose camera
 # (docs/datagen.md): 2 sequences x 100 frames at 640 x 480, each sequence with
 # its own formation offset, leader speed, livery, camera pitch and field of
-# view, and a randomly drawn sensor chain.
+# view, time of day and ground, and a randomly drawn sensor chain.
 #   uavtb datagen examples/datagen_leader.yaml --out out/datagen_leader
 name: datagen_leader
 scenario: ../scenarios/leader_follower_short.yaml
@@ -26,6 +26,11 @@ randomize:
   offset: {x: [-22, -8], y: [-4, 4], z: [-2, 2]}
   speed: [4, 8]
   camera: {fovy_deg: [50, 70], pitch_deg: [-2, 6]}
+  environment:
+    time_of_day_h: [8, 16.5]
+    sun_intensity: [0.8, 1.2]
+    ground: [ground, ploughed, meadow, gravel]
+    ground_tint: {min: [0.85, 0.85, 0.85], max: [1, 1, 1]}
   injectors:
     - {type: gaussian_noise, variance: {uniform: [0.0005, 0.004]}, probability: 0.5}
     - {type: motion_blur, length: {integer: [3, 9]}, angle_deg: {uniform: [0, 180]}, probability: 0.3}

@@ -3,6 +3,7 @@ add_library(uavtb_sim
   src/airframe_validate.cc
   src/airframes.cc
   src/autopilot.cc
+  src/environment.cc
   src/path_fillet.cc
   src/mjcf_composer.cc
   src/wind.cc

@@ -27,6 +27,7 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
   }
   spec.actors = s.actors;
   spec.wind = s.wind;
+  spec.environment = s.environment;
   return spec;
 }
 

@@ -82,6 +82,40 @@ void FlyOffsetPath(Scenario& s, size_t controller) {
   }
 }
 
+// randomize.environment into the scenario's environment; every value drawn
+// is recorded (rounded as used).
+void DrawEnvironment(const DatagenRandomization& r, Rng& rng, sim::EnvironmentOptions& env,
+                     Json& drawn) {
+  Json e = Json::object();
+  if (r.time_of_day_h.given) {
+    env.time_of_day_h = Round(Draw(rng, r.time_of_day_h), 1e4);
+    env.sun_elevation_deg.reset();
+    env.sun_azimuth_deg.reset();
+    e["time_of_day_h"] = *env.time_of_day_h;
+  }
+  if (r.sun_elevation_deg.given || r.sun_azimuth_deg.given) {
+    env.time_of_day_h.reset();
+    if (r.sun_elevation_deg.given) env.sun_elevation_deg = Round(Draw(rng, r.sun_elevation_deg));
+    if (!env.sun_elevation_deg) env.sun_elevation_deg = 45;
+    if (r.sun_azimuth_deg.given) env.sun_azimuth_deg = Round(Draw(rng, r.sun_azimuth_deg));
+    e["sun_elevation_deg"] = *env.sun_elevation_deg;
+    if (env.sun_azimuth_deg) e["sun_azimuth_deg"] = *env.sun_azimuth_deg;
+  }
+  if (r.sun_intensity.given) e["sun_intensity"] = env.sun_intensity = Round(Draw(rng, r.sun_intensity), 1e4);
+  if (r.ambient.given) e["ambient"] = env.ambient = Round(Draw(rng, r.ambient), 1e4);
+  if (!r.grounds.empty()) {
+    env.ground = r.grounds[rng.UniformInt(0, static_cast<std::int64_t>(r.grounds.size()) - 1)];
+    e["ground"] = env.ground;
+  }
+  if (r.ground_tint) {
+    for (int i = 0; i < 3; ++i) {
+      env.ground_tint[i] = Round(rng.Uniform(r.ground_tint_min[i], r.ground_tint_max[i]), 1e4);
+    }
+    e["ground_tint"] = Vec(env.ground_tint, 1e4);
+  }
+  if (!e.empty()) drawn["environment"] = e;
+}
+
 // The scenario of sequence k, and what was drawn for it (in draw order).
 StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed, int k,
                                     Json& drawn) {
@@ -149,6 +183,7 @@ StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed,
     }
     drawn["injectors"] = injectors;
   }
+  DrawEnvironment(r, rng, s.environment, drawn);
   s.output.video = false;
   s.duration_s = spec.warmup_s + (spec.frames_per_sequence + 1) / spec.frame_rate_hz;
   return s;

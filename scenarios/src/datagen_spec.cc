@@ -193,7 +193,7 @@ class SpecParser {
 
   void ReadRandomize(const Value& v) {
     const auto r = Map::Open(v, {"worlds", "airframe", "livery", "offset", "speed", "camera",
-                                 "injectors"});
+                                 "environment", "injectors"});
     if (!r) return;
     DatagenRandomization& out = spec_.randomize;
     if (auto worlds = r->Get("worlds")) {
@@ -229,13 +229,7 @@ class SpecParser {
       }
     }
     ReadDraw(*r, "speed", out.speed, yaml_reader::Above(0));
-    if (auto sun = r->Get("sun")) {
-      if (const auto s = Map::Open(*sun, {"elevation_deg", "azimuth_deg", "intensity"})) {
-        ReadDraw(*s, "elevation_deg", out.sun_elevation_deg, yaml_reader::Closed(1, 90));
-        ReadDraw(*s, "azimuth_deg", out.sun_azimuth_deg, yaml_reader::Closed(-360, 360));
-        ReadDraw(*s, "intensity", out.sun_intensity, yaml_reader::Closed(0, 2));
-      }
-    }
+    if (auto env = r->Get("environment")) ReadEnvironment(*env);
     if (auto cam = r->Get("camera")) {
       if (const auto c = Map::Open(*cam, {"fovy_deg", "pitch_deg"})) {
         ReadDraw(*c, "fovy_deg", out.fovy_deg, yaml_reader::Exclusive(1, 170));
@@ -243,6 +237,90 @@ class SpecParser {
       }
     }
     if (auto inj = r->Get("injectors")) ReadInjectors(*inj);
+  }
+
+  // randomize.environment: ranges for the scenario's environment keys, a
+  // list of ground materials, a ground tint range. Both ends of every range,
+  // and every ground, must suit every world a sequence may fly in.
+  void ReadEnvironment(const Value& v) {
+    const auto e = Map::Open(v, {"time_of_day_h", "sun_elevation_deg", "sun_azimuth_deg",
+                                 "sun_intensity", "ambient", "ground", "ground_tint"});
+    if (!e) return;
+    DatagenRandomization& out = spec_.randomize;
+    ReadDraw(*e, "time_of_day_h", out.time_of_day_h, yaml_reader::Closed(0, 24));
+    ReadDraw(*e, "sun_elevation_deg", out.sun_elevation_deg, yaml_reader::Closed(1, 90));
+    ReadDraw(*e, "sun_azimuth_deg", out.sun_azimuth_deg, yaml_reader::Closed(-360, 360));
+    ReadDraw(*e, "sun_intensity", out.sun_intensity, yaml_reader::Closed(0, 3));
+    ReadDraw(*e, "ambient", out.ambient, yaml_reader::Closed(0, 3));
+    if (auto grounds = e->Get("ground")) {
+      for (const Value& g : grounds->AsList().value_or(std::vector<Value>{})) {
+        out.grounds.push_back(g.AsString().value_or(""));
+      }
+      if (!doc_.failed() && out.grounds.empty()) grounds->Fail("name at least one material");
+    }
+    if (auto tint = e->Get("ground_tint")) {
+      if (const auto t = Map::Open(*tint, {"min", "max"}, {"min", "max"})) {
+        t->Read("min", out.ground_tint_min, yaml_reader::Closed(0, 3));
+        t->Read("max", out.ground_tint_max, yaml_reader::Closed(0, 3));
+        out.ground_tint = true;
+      }
+    }
+    if (doc_.failed()) return;
+    if (out.time_of_day_h.given && (out.sun_elevation_deg.given || out.sun_azimuth_deg.given)) {
+      e->Get("time_of_day_h")->Fail("draw either a time of day or sun angles, not both");
+      return;
+    }
+    // Each end of each range, and each ground, on every world.
+    std::vector<fs::path> worlds = out.worlds;
+    if (worlds.empty()) worlds.push_back(spec_.scenario.world_file);
+    struct Probe {
+      std::string key;
+      sim::EnvironmentOptions options;
+    };
+    std::vector<Probe> probes;
+    const sim::EnvironmentOptions base = spec_.scenario.environment;
+    for (bool high : {false, true}) {
+      const auto end = [&](const DrawRange& d) { return high ? d.hi : d.lo; };
+      sim::EnvironmentOptions o = base;
+      if (out.time_of_day_h.given) {
+        o.time_of_day_h = end(out.time_of_day_h);
+        o.sun_elevation_deg.reset();
+        o.sun_azimuth_deg.reset();
+        probes.push_back({"time_of_day_h", o});
+      }
+      if (out.sun_elevation_deg.given || out.sun_azimuth_deg.given) {
+        o.time_of_day_h.reset();
+        if (out.sun_elevation_deg.given) o.sun_elevation_deg = end(out.sun_elevation_deg);
+        if (!o.sun_elevation_deg) o.sun_elevation_deg = 45;  // azimuth alone: at any height
+        if (out.sun_azimuth_deg.given) o.sun_azimuth_deg = end(out.sun_azimuth_deg);
+        probes.push_back({out.sun_elevation_deg.given ? "sun_elevation_deg" : "sun_azimuth_deg", o});
+      }
+      if (out.sun_intensity.given) {
+        o = base;
+        o.sun_intensity = end(out.sun_intensity);
+        probes.push_back({"sun_intensity", o});
+      }
+    }
+    for (const std::string& g : out.grounds) {
+      sim::EnvironmentOptions o = base;
+      o.ground = g;
+      probes.push_back({"ground", o});
+    }
+    if (out.ground_tint) {
+      sim::EnvironmentOptions o = base;
+      o.ground_tint = out.ground_tint_max;
+      probes.push_back({"ground_tint", o});
+    }
+    for (const fs::path& w : worlds) {
+      for (const Probe& p : probes) {
+        if (const Status st = sim::CheckEnvironmentForWorld(p.options, w); !st.ok()) {
+          std::string what = st.message();
+          if (what.rfind(p.key + ": ", 0) == 0) what = what.substr(p.key.size() + 2);
+          e->Get(p.key)->Fail(what + " (world " + w.filename().string() + ")");
+          return;
+        }
+      }
+    }
   }
 
   // randomize.airframe: {vehicle, classes: [..] | all, size_m: [lo, hi]}.

@@ -12,6 +12,7 @@
 
 #include "injector_registry.h"
 #include "loader_airframe.h"
+#include "loader_environment.h"
 #include "loader_perception.h"
 #include "option_fields.h"
 #include "yaml_reader.h"
@@ -57,8 +58,9 @@ class Parser {
     const std::optional<Map> top =
         Map::Open(root,
                   {"name", "description", "tags", "seed", "seeds", "duration", "physics_dt",
-                   "metrics_after", "world", "vehicle_template", "wind", "vehicles", "actors",
-                   "cameras", "controllers", "events", "expectations", "output"},
+                   "metrics_after", "world", "vehicle_template", "wind", "environment",
+                   "vehicles", "actors", "cameras", "controllers", "events", "expectations",
+                   "output"},
                   {"name", "duration", "world", "vehicles"});
     if (!top) return std::nullopt;
     ParseRun(*top);
@@ -66,6 +68,7 @@ class Parser {
     s_.vehicle_template =
         ResolveFile(*top, "vehicle_template", "vehicle template", kDefaultVehicleTemplate);
     ParseWind(*top);
+    ReadEnvironment(*top, doc_.failed() ? fs::path() : s_.world_file, s_.environment);
     ForEach(*top, "vehicles", true, &Parser::ParseVehicle);
     ForEach(*top, "actors", false, &Parser::ParseActor);
     ForEach(*top, "cameras", false, &Parser::ParseCamera);

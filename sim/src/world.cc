@@ -183,6 +183,10 @@ StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
     return Status::Error("vehicle template " + spec.vehicle_template.string() + " composed with " +
                          spec.world_file.string() + ": " + message + quote);
   }
+  if (Status s = internal::ApplyEnvironment(spec.environment, model.value()); !s.ok()) {
+    mj_deleteModel(model.value());
+    return Status::Error("environment: " + s.message());
+  }
   std::unique_ptr<World> world(new World());
   world->spec_ = spec;
   world->mjcf_ = std::move(mjcf).value();

@@ -4,7 +4,7 @@
 # SceneRenderer is the layer most tests exercise.
 uavtb_add_test(render_test
   SOURCES camera_model_test.cc pixel_convert_test.cc scene_renderer_test.cc scene_labels_test.cc
-          view_frustum_test.cc renderer_test.cc airframe_render_test.cc
+          view_frustum_test.cc renderer_test.cc airframe_render_test.cc environment_render_test.cc
   LIBS uavtb_render mujoco::mujoco opencv_core
   LABELS unit)
 target_include_directories(render_test PRIVATE ${UAVTB_SOURCE_DIR}/render/src)

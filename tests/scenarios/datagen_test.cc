@@ -83,6 +83,7 @@ randomize:
   livery: {vehicle: leader, min: [0.2, 0.2, 0.2], max: [1, 1, 1]}
   offset: {x: [-14, -8], y: [-2, 2], z: [-1, 1]}
   camera: {pitch_deg: [-2, 4]}
+  environment: {time_of_day_h: [9, 15], ambient: [0.9, 1.1], ground: [ground, meadow, gravel]}
   injectors:
     - {type: gaussian_noise, variance: {uniform: [0.001, 0.003]}, probability: 0.7}
 )");
@@ -284,6 +285,24 @@ TEST_F(DatagenTest, ResumeAfterAnInterruptionEqualsAnUninterruptedRun) {
   EXPECT_NE(other.status().message().find("holds another dataset"), std::string::npos);
 }
 
+TEST_F(DatagenTest, EnvironmentIsDrawnPerSequenceWithinItsRanges) {
+  std::set<double> hours;
+  for (int k = 0; k < 3; ++k) {
+    const Json rec = Json::parse(
+        ReadFile(dir_ / "full/sequences" / ("seq_000" + std::to_string(k) + ".json")));
+    const Json& e = rec.at("drawn").at("environment");
+    const double hour = e.at("time_of_day_h").get<double>();
+    EXPECT_GE(hour, 9);
+    EXPECT_LE(hour, 15);
+    hours.insert(hour);
+    EXPECT_GE(e.at("ambient").get<double>(), 0.9);
+    EXPECT_LE(e.at("ambient").get<double>(), 1.1);
+    const std::string ground = e.at("ground");
+    EXPECT_TRUE(ground == "ground" || ground == "meadow" || ground == "gravel") << ground;
+  }
+  EXPECT_EQ(hours.size(), 3u) << "every sequence draws its own time of day";
+}
+
 TEST_F(DatagenTest, SpecErrorsNameFileLineAndKey) {
   const std::string base = "scenario: scenario.yaml\n";
   auto error_of = [&](const std::string& body) {
@@ -309,6 +328,16 @@ TEST_F(DatagenTest, SpecErrorsNameFileLineAndKey) {
                 .find("cannot wear an airframe"),
             std::string::npos);
   EXPECT_NE(error_of("randomize:\n  worlds: [no_such_world.xml]\n").find("not found"),
+            std::string::npos);
+  EXPECT_EQ(error_of("randomize:\n  environment: {ground: [meadow, lava]}\n"),
+            (dir_ / "bad.yaml").string() +
+                ":3: key 'randomize.environment.ground': the world has no material 'lava' (world "
+                "open_field.xml)");
+  EXPECT_NE(error_of("randomize:\n  environment: {time_of_day_h: [5, 12]}\n")
+                .find(":3: key 'randomize.environment.time_of_day_h': the sun is "),
+            std::string::npos);
+  EXPECT_NE(error_of("randomize:\n  environment: {time_of_day_h: [8, 12], sun_azimuth_deg: [0, 90]}\n")
+                .find("not both"),
             std::string::npos);
   EXPECT_FALSE(ParseShard("2/2").ok());
   EXPECT_FALSE(ParseShard("1-2").ok());

@@ -408,6 +408,40 @@ TEST_F(LoaderTest, WindIsLightGustsByDefaultCalmOrConfigured) {
             "s.yaml:3: key 'wind.gust_tau_s': gust_tau_s must be > 0, got 0");
 }
 
+TEST_F(LoaderTest, EnvironmentLoadsAndIsCheckedAgainstTheWorld) {
+  StatusOr<Scenario> r = Load(kValid);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_FALSE(r->environment.changes_anything());
+  // The shipped field: a sun and the materials ground, ploughed, meadow, gravel.
+  const std::string field = "world: " + (kSourceDir / "worlds" / "open_field.xml").string();
+  const auto with = [&](const std::string& environment) {
+    return Valid("world: world.xml", field + "\nenvironment: " + environment);
+  };
+  r = Load(with("{time_of_day_h: 16.5, latitude_deg: 50, "
+                 "sun_intensity: 0.8, ambient: 1.1, ground: meadow, ground_tint: [1, 0.9, 0.8]}"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->environment.time_of_day_h, 16.5);
+  EXPECT_EQ(r->environment.latitude_deg, 50);
+  EXPECT_EQ(r->environment.sun_intensity, 0.8);
+  EXPECT_EQ(r->environment.ambient, 1.1);
+  EXPECT_EQ(r->environment.ground, "meadow");
+  EXPECT_EQ(r->environment.ground_tint, Vec3(1, 0.9, 0.8));
+  EXPECT_EQ(Error(with("{ground: lava}")),
+            "s.yaml:4: key 'environment.ground': the world has no material 'lava'");
+  // The test's own world has neither a sun nor a material 'ground'.
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nenvironment: {ground: gravel}\n")),
+            "s.yaml:3: key 'environment.ground': the world has no material 'ground' (the ground's)");
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nenvironment: {time_of_day_h: 4}\n"))
+                .rfind("s.yaml:3: key 'environment.time_of_day_h': the sun is ", 0),
+            0u);
+  EXPECT_EQ(Error(Valid("duration: 30\n",
+                        "duration: 30\nenvironment: {time_of_day_h: 10, sun_elevation_deg: 20}\n")),
+            "s.yaml:3: key 'environment.time_of_day_h': give either a time of day or sun angles, "
+            "not both");
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nenvironment: {sun_intensity: 5}\n")),
+            "s.yaml:3: key 'environment.sun_intensity': sun_intensity must be <= 3, got 5");
+}
+
 TEST_F(LoaderTest, ActorsAndOtherEventsLoad) {
   std::string text = kValid;
   text +=

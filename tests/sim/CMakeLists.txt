@@ -1,6 +1,6 @@
 uavtb_add_test(sim_test
   SOURCES airframes_test.cc airframe_skin_test.cc autopilot_test.cc path_fillet_test.cc composer_test.cc
-          flight_test.cc world_test.cc worlds_test.cc
+          flight_test.cc world_test.cc worlds_test.cc environment_test.cc
   LIBS uavtb_sim mujoco::mujoco
   LABELS unit)
 target_include_directories(sim_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)

@@ -67,7 +67,13 @@ struct DatagenRandomization {
   // The formation offset of the capture camera's vehicle (leader frame), per axis.
   DrawRange offset[3];
   DrawRange speed;  // every waypoint speed of every path (the capture vehicle's path too)
-  DrawRange sun_elevation_deg, sun_azimuth_deg, sun_intensity;
+  // The scenario's environment (sim::EnvironmentOptions), per sequence: a
+  // time of day or sun angles, sun and sky strength, a ground material
+  // (uniform over the names) and a ground tint (uniform per channel).
+  DrawRange time_of_day_h, sun_elevation_deg, sun_azimuth_deg, sun_intensity, ambient;
+  std::vector<std::string> grounds;
+  bool ground_tint = false;
+  Vec3 ground_tint_min = Vec3::Ones(), ground_tint_max = Vec3::Ones();
   DrawRange fovy_deg, camera_pitch_deg;
   std::vector<InjectorTemplate> injectors;
 };

@@ -155,6 +155,8 @@ struct Scenario {
   std::vector<ExpectationConfig> expectations;
   // Wind felt by every vehicle (default: light gusts, so seeds differ); nullopt: calm.
   std::optional<sim::WindOptions> wind = sim::WindOptions{};
+  // Sun, time of day, sky light and ground material (changes nothing by default).
+  sim::EnvironmentOptions environment;
   OutputConfig output;
 };
 

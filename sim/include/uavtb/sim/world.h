@@ -15,6 +15,7 @@
 #include "uavtb/core/status.h"
 #include "uavtb/core/tick.h"
 #include "uavtb/core/types.h"
+#include "uavtb/sim/environment.h"
 #include "uavtb/sim/quadrotor.h"
 #include "uavtb/sim/wind.h"
 
@@ -130,6 +131,8 @@ struct WorldSpec {
   // Wind felt by every vehicle through its air-relative drag; none when empty.
   // Gusts draw from Rng(seed, "sim.wind").
   std::optional<WindOptions> wind;
+  // Sun, sky and ground overrides applied to the compiled model.
+  EnvironmentOptions environment;
   std::uint64_t seed = 0;
 };
 
