@@ -3,7 +3,8 @@
 // examples/datagen_leader.yaml cut to 2 sequences x 40 frames, rendered into
 // a fresh folder per iteration, with 2 processes and then 1 (in this order:
 // forked renderers must start from a process that has not rendered yet,
-// see RunDatagen). With 1 process the
+// see RunDatagen), each with the world's 4x MSAA and without (msaa 0,
+// `images: {msaa_samples: 0}`). With 1 process the
 // counters also split the time per frame by stage (render: image,
 // segmentation, depth and visibility passes; inject; write: PNG encoding,
 // SHA-256 and files; sim: physics and autopilots; other: the rest).
@@ -24,8 +25,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const DatagenSpec* Spec() {
-  static const DatagenSpec* spec = [] {
+// msaa: the colour pass's samples (4: the world's own; 0: none).
+const DatagenSpec* Spec(int msaa) {
+  static const DatagenSpec* specs[2] = {nullptr, nullptr};
+  const DatagenSpec*& spec = specs[msaa == 0 ? 0 : 1];
+  if (spec) return spec;
+  spec = [&]() -> const DatagenSpec* {
     const fs::path src = fs::path(UAVTB_SOURCE_DIR) / "examples/datagen_leader.yaml";
     std::ifstream in(src);
     std::stringstream text;
@@ -38,13 +43,16 @@ const DatagenSpec* Spec() {
     std::ofstream(copy) << yaml;
     auto loaded = LoadDatagenSpec(copy);
     fs::remove(copy);
-    return loaded.ok() ? new DatagenSpec(loaded.value()) : nullptr;
+    if (!loaded.ok()) return nullptr;
+    auto* s = new DatagenSpec(loaded.value());
+    if (msaa == 0) s->msaa_samples = 0;
+    return s;
   }();
   return spec;
 }
 
 void BM_Datagen(benchmark::State& state) {
-  const DatagenSpec* spec = Spec();
+  const DatagenSpec* spec = Spec(static_cast<int>(state.range(1)));
   if (!spec) {
     state.SkipWithError("cannot load the spec");
     return;
@@ -82,7 +90,15 @@ void BM_Datagen(benchmark::State& state) {
     state.counters["other_ms"] = total - known - sim;
   }
 }
-BENCHMARK(BM_Datagen)->Arg(2)->Arg(1)->ArgName("processes")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Datagen)
+    ->Args({2, 4})
+    ->Args({2, 0})
+    ->Args({1, 4})
+    ->Args({1, 0})
+    ->ArgNames({"processes", "msaa"})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace uavtb::scenarios

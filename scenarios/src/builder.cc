@@ -28,6 +28,7 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
   spec.actors = s.actors;
   spec.wind = s.wind;
   spec.environment = s.environment;
+  spec.msaa_samples = s.msaa_samples;
   return spec;
 }
 

@@ -184,6 +184,7 @@ StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed,
     drawn["injectors"] = injectors;
   }
   DrawEnvironment(r, rng, s.environment, drawn);
+  if (spec.msaa_samples) s.msaa_samples = spec.msaa_samples;
   s.output.video = false;
   s.duration_s = spec.warmup_s + (spec.frames_per_sequence + 1) / spec.frame_rate_hz;
   return s;

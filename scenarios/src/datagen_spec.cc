@@ -126,9 +126,14 @@ class SpecParser {
     m->ReadChoice("flight", spec_.flight, {"path", "closed_loop"}, "flight mode");
     ReadCamera(*m);
     if (auto images = m->Get("images")) {
-      if (const auto im = Map::Open(*images, {"format", "jpeg_quality"})) {
+      if (const auto im = Map::Open(*images, {"format", "jpeg_quality", "msaa_samples"})) {
         im->ReadChoice("format", spec_.image_format, {"png", "jpg"}, "image format");
         im->Read("jpeg_quality", spec_.jpeg_quality, yaml_reader::Closed(1, 100));
+        if (im->Has("msaa_samples")) {
+          int samples = 0;
+          im->Read("msaa_samples", samples, yaml_reader::Closed(0, 16));
+          spec_.msaa_samples = samples;
+        }
       }
     }
     m->Read("depth", spec_.depth);

@@ -59,7 +59,7 @@ class Parser {
         Map::Open(root,
                   {"name", "description", "tags", "seed", "seeds", "duration", "physics_dt",
                    "metrics_after", "world", "vehicle_template", "wind", "environment",
-                   "vehicles", "actors", "cameras", "controllers", "events", "expectations",
+                   "msaa_samples", "vehicles", "actors", "cameras", "controllers", "events", "expectations",
                    "output"},
                   {"name", "duration", "world", "vehicles"});
     if (!top) return std::nullopt;
@@ -69,6 +69,11 @@ class Parser {
         ResolveFile(*top, "vehicle_template", "vehicle template", kDefaultVehicleTemplate);
     ParseWind(*top);
     ReadEnvironment(*top, doc_.failed() ? fs::path() : s_.world_file, s_.environment);
+    if (top->Has("msaa_samples")) {
+      int samples = 0;
+      top->Read("msaa_samples", samples, yaml_reader::Closed(0, 16));
+      s_.msaa_samples = samples;
+    }
     ForEach(*top, "vehicles", true, &Parser::ParseVehicle);
     ForEach(*top, "actors", false, &Parser::ParseActor);
     ForEach(*top, "cameras", false, &Parser::ParseCamera);

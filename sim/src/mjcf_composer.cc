@@ -198,6 +198,9 @@ std::string Substitute(std::string text,
 
 Status ValidateWorldSpec(const WorldSpec& spec) {
   if (!(spec.timestep_s > 0.0)) return Status::Error("timestep_s must be > 0");
+  if (spec.msaa_samples && (*spec.msaa_samples < 0 || *spec.msaa_samples > 16)) {
+    return Status::Error("msaa_samples must be in [0, 16]");
+  }
   std::set<std::string> names;  // vehicles and actors share the label namespace
   auto check_name = [&names](const std::string& kind, const std::string& name) {
     if (!IsValidName(name)) {

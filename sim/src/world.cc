@@ -187,6 +187,7 @@ StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
     mj_deleteModel(model.value());
     return Status::Error("environment: " + s.message());
   }
+  if (spec.msaa_samples) model.value()->vis.quality.offsamples = *spec.msaa_samples;
   std::unique_ptr<World> world(new World());
   world->spec_ = spec;
   world->mjcf_ = std::move(mjcf).value();

@@ -438,6 +438,12 @@ TEST_F(LoaderTest, EnvironmentLoadsAndIsCheckedAgainstTheWorld) {
                         "duration: 30\nenvironment: {time_of_day_h: 10, sun_elevation_deg: 20}\n")),
             "s.yaml:3: key 'environment.time_of_day_h': give either a time of day or sun angles, "
             "not both");
+  r = Load(Valid("duration: 30\n", "duration: 30\nmsaa_samples: 0\n"));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->msaa_samples, 0);
+  EXPECT_FALSE(Load(kValid)->msaa_samples.has_value());
+  EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nmsaa_samples: 32\n")),
+            "s.yaml:3: key 'msaa_samples': msaa_samples must be <= 16, got 32");
   EXPECT_EQ(Error(Valid("duration: 30\n", "duration: 30\nenvironment: {sun_intensity: 5}\n")),
             "s.yaml:3: key 'environment.sun_intensity': sun_intensity must be <= 3, got 5");
 }

@@ -160,5 +160,28 @@ TEST_F(EnvironmentTest, WhatTheWorldLacksIsNamed) {
   EXPECT_FALSE(CheckEnvironmentForWorld(o, flat).ok());
 }
 
+TEST_F(EnvironmentTest, WorldCreateAppliesTheEnvironmentAndTheMsaaOverride) {
+  WorldSpec spec = SpecWith(testing::kFlatWorld);
+  spec.world_file = SourcePath("worlds/open_field.xml");
+  std::unique_ptr<World> plain = MakeWorld(spec);
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->model()->vis.quality.offsamples, 4);  // MuJoCo's default, the file's
+  spec.msaa_samples = 0;
+  spec.environment.ground = "meadow";
+  std::unique_ptr<World> changed = MakeWorld(spec);
+  ASSERT_TRUE(changed);
+  EXPECT_EQ(changed->model()->vis.quality.offsamples, 0);
+  const int ground = mj_name2id(changed->model(), mjOBJ_GEOM, "ground");
+  EXPECT_EQ(changed->model()->geom_matid[ground],
+            mj_name2id(changed->model(), mjOBJ_MATERIAL, "meadow"));
+  spec.msaa_samples = 17;
+  EXPECT_FALSE(World::Create(spec).ok());
+  spec.msaa_samples.reset();
+  spec.environment.ground = "lava";
+  StatusOr<std::unique_ptr<World>> bad = World::Create(spec);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().message().rfind("environment: ground: ", 0), 0u) << bad.status().message();
+}
+
 }  // namespace
 }  // namespace uavtb::sim

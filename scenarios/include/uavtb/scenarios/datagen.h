@@ -97,6 +97,7 @@ struct DatagenSpec {
   std::string flight = "path";
   std::string image_format = "png";  // png | jpg
   int jpeg_quality = 95;
+  std::optional<int> msaa_samples;  // images.msaa_samples: overrides the scenario's
   bool depth = true, masks = true;
   std::string segmentation = "rle";  // rle | polygon (COCO)
   LabelFilter filter;

@@ -157,6 +157,8 @@ struct Scenario {
   std::optional<sim::WindOptions> wind = sim::WindOptions{};
   // Sun, time of day, sky light and ground material (changes nothing by default).
   sim::EnvironmentOptions environment;
+  // `msaa_samples`: the colour pass's MSAA samples; unset: the world file's.
+  std::optional<int> msaa_samples;
   OutputConfig output;
 };
 

@@ -133,6 +133,9 @@ struct WorldSpec {
   std::optional<WindOptions> wind;
   // Sun, sky and ground overrides applied to the compiled model.
   EnvironmentOptions environment;
+  // Overrides the world's <quality offsamples> (the colour pass's MSAA
+  // samples; 0: none) in [0, 16]. The renderer's cost is mostly this pass.
+  std::optional<int> msaa_samples;
   std::uint64_t seed = 0;
 };
 
