@@ -41,8 +41,9 @@ class HistogramMeanShift final : public MeanShiftTracker {
     type_ = frame.type();
     size_ = frame.size();
     range_[1] = type_ == CV_8UC1 ? 256 : 180;
-    const FeatureImage image = Features(frame);
-    cv::Mat model = Histogram(image, clipped);
+    // The histogram needs the box's pixels only.
+    const FeatureImage image = Features(frame(clipped));
+    cv::Mat model = Histogram(image, cv::Rect(0, 0, clipped.width, clipped.height));
     const double total = cv::sum(model)[0];
     if (total <= 0) {
       return Status::Error(std::string(kName) +
@@ -64,18 +65,28 @@ class HistogramMeanShift final : public MeanShiftTracker {
         frame.size() != size_) {
       return last_;
     }
-    const FeatureImage image = Features(frame);
+    // Every iteration moves the window to the centroid of the pixels inside
+    // it, so by at most half its size: the window never leaves the box grown
+    // by max_iterations such steps, and the features outside that region are
+    // never read (the result is the whole frame's, at a fraction of the cost).
+    const cv::Rect& box = last_.box;
+    const int grow_x = opt_.max_iterations * (box.width / 2 + 1);
+    const int grow_y = opt_.max_iterations * (box.height / 2 + 1);
+    const cv::Rect region = cv::Rect(box.x - grow_x, box.y - grow_y, box.width + 2 * grow_x,
+                                     box.height + 2 * grow_y) &
+                            cv::Rect(0, 0, frame.cols, frame.rows);
+    const FeatureImage image = Features(frame(region));
     cv::Mat probability;
     const int channel = 0;
     const float* ranges[] = {range_};
     cv::calcBackProject(&image.feature, 1, &channel, back_projection_model_, probability, ranges);
     if (!image.mask.empty()) probability &= image.mask;
-    cv::Rect window = last_.box;
+    cv::Rect window = box - region.tl();
     const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
                                     opt_.max_iterations, opt_.epsilon_px);
     last_.iterations = cv::meanShift(probability, window, criteria);
-    last_.box = window;
     last_.similarity = Bhattacharyya(Histogram(image, window));
+    last_.box = window + region.tl();
     if (last_.similarity < opt_.lost_similarity) last_.state = MeanShiftState::kLost;
     return last_;
   }
