@@ -22,6 +22,7 @@
 
 #include "uavtb/perception/identify/feature_identifier.h"
 #include "uavtb/perception/identify/moment_identifier.h"
+#include "uavtb/perception/moments/moments.h"
 #include "uavtb/render/inject/motion_blur.h"
 #include "uavtb/render/inject/noise.h"
 #include "uavtb/sim/world.h"
@@ -124,6 +125,42 @@ TEST_F(LeaderDbTest, DatabasesHoldImagesMasksLabelsAndTables) {
   EXPECT_EQ(db1["views"][3]["yaw_deg"], 20.0);
   EXPECT_EQ(db1["views"][9]["pitch_deg"], 20.0);
   EXPECT_EQ(ReadJson(Db(3) / "labels.json")["classes"].size(), 4u);
+}
+
+// Seen from straight behind, a roll turns the leader about the line of
+// sight: the tilt of the binarised render's principal axis follows the roll
+// (counter-clockwise positive in the image, so lowering the right wing,
+// which is on the image's right, turns it clockwise: minus the roll).
+TEST_F(LeaderDbTest, TiltOfARenderedLeaderFollowsItsRollWithinOneDegree) {
+  LeaderDbOptions o = SmallOptions(*dir_ / "rolled");
+  o.databases = {3};
+  o.scene.width = 400;
+  o.scene.height = 300;
+  o.scene.azimuth_deg = 180;
+  o.scene.elevation_deg = 0;
+  o.db3_classes = {"cessna_like", "airliner_twin"};
+  const std::vector<double> rolls = {0, 25, -15, 40};
+  o.db3_views.clear();
+  for (double roll : rolls) o.db3_views.push_back({0, 0, roll});
+  ASSERT_TRUE(WriteLeaderDatabases(o).ok());
+  const Json labels = ReadJson(*dir_ / "rolled" / "db3" / "labels.json");
+  std::map<std::string, double> level;  // per class, the tilt at roll 0
+  for (const Json& v : labels["views"]) {
+    const cv::Mat image = cv::imread((*dir_ / "rolled" / "db3" / v["image"].get<std::string>()).string());
+    const double tilt_deg =
+        perception::PrincipalAxisAngleRad(perception::ComputeMoments(ForegroundMask(image))) *
+        180 / CV_PI;
+    const std::string cls = v["class"];
+    const double roll = v["roll_deg"];
+    if (roll == 0) {
+      level[cls] = tilt_deg;
+      EXPECT_NEAR(tilt_deg, 0, 1) << cls << ": wings level, a horizontal major axis";
+    } else {
+      ASSERT_TRUE(level.count(cls));
+      EXPECT_NEAR(tilt_deg - level[cls], -roll, 1) << cls << " rolled " << roll;
+    }
+  }
+  EXPECT_EQ(level.size(), 2u);
 }
 
 TEST_F(LeaderDbTest, TheSameOptionsWriteTheSameBytes) {
