@@ -22,6 +22,10 @@ StatusOr<std::string> EncodePng(const cv::Mat& image, bool sub_filter) {
     return Status::Internal("png: unsupported image type " + std::to_string(type));
   }
   std::string out;
+  // Room for a typical result up front: growing the string as libpng hands
+  // over its chunks costs more than a third of the encoding (reallocation
+  // and first-touch page faults).
+  out.reserve(image.total() * image.elemSize() / 2 + 1024);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
