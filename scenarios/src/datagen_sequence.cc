@@ -11,6 +11,7 @@
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/core/sha256.h"
+#include "uavtb/render/inject/lens_distortion.h"
 #include "uavtb/scenarios/runner.h"
 
 namespace uavtb::scenarios::datagen_internal {
@@ -270,7 +271,15 @@ class SequenceWriter {
     const int i = frames_;
     const std::string stem = seq_ + "/" + FrameName(i);
     const render::Frame& frame = *f.frame;
-    const render::GroundTruth& truth = *f.truth;
+    // Labels describe the image as written: after a lens_distortion injector
+    // (the frame's model then has its coefficients), through the same lens.
+    render::GroundTruth lensed;
+    if (!frame.camera_model.distortion().IsZero()) {
+      render::CameraModel pinhole = frame.camera_model;
+      pinhole.SetDistortion({});
+      lensed = render::DistortGroundTruth(*f.truth, pinhole, frame.camera_model);
+    }
+    const render::GroundTruth& truth = frame.camera_model.distortion().IsZero() ? *f.truth : lensed;
     Json rec;
     rec["index"] = i;
     rec["t_us"] = f.t;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -253,6 +254,62 @@ TEST(LensDistortionTest, SetsTheCameraModelAndRecordsTheCoefficients) {
   // Pincushion: every output pixel sees inside the rendered field.
   const auto pincushion = CreateLensDistortion({.k1 = 0.1});
   EXPECT_TRUE(SameImage(Apply(*pincushion, in), in.image));
+}
+
+// A white square object on black, its ids and depth beside it: after the
+// lens, the truth's ids cover exactly the pixels the distorted image shows
+// bright, the box is theirs, and the depth moved with them.
+TEST(LensDistortionTest, GroundTruthThroughTheLensMatchesTheDistortedImage) {
+  const CameraModel pinhole = CameraModel::FromFovy(60, kWidth, kHeight);
+  const LensDistortionOptions lens{.k1 = -0.2, .k2 = 0.03};
+  CameraModel lensed = pinhole;
+  lensed.SetDistortion(lens.distortion());
+  Frame in = FlatFrame(0);
+  GroundTruth truth;
+  truth.object_id = cv::Mat::zeros(kHeight, kWidth, CV_16UC1);
+  truth.depth_m = cv::Mat(kHeight, kWidth, CV_32F, cv::Scalar(100.0f));
+  const cv::Rect square(470, 330, 120, 100);  // towards a corner: strongly bent
+  in.image(square).setTo(cv::Scalar::all(255));
+  truth.object_id(square).setTo(7);
+  truth.depth_m(square).setTo(20.0f);
+  ObjectLabel label;
+  label.label_id = 7;
+  label.in_view = true;
+  label.box = square;
+  label.visible_px = square.area();
+  label.unoccluded_px = 2 * square.area();
+  label.visible_fraction = 0.5;
+  label.range_m = 20;
+  truth.labels = {label};
+  const Frame out = ApplyTo(*CreateLensDistortion(lens), in);
+  const GroundTruth bent = DistortGroundTruth(truth, pinhole, out.camera_model);
+  ASSERT_EQ(bent.labels.size(), 1u);
+  const ObjectLabel& b = bent.labels[0];
+  cv::Mat grey;
+  cv::extractChannel(out.image, grey, 0);
+  const cv::Mat bright = grey > 127;
+  const cv::Mat ids = bent.object_id == 7;
+  // Nearest and bilinear sampling differ by at most the boundary pixels.
+  cv::Mat differ;
+  cv::bitwise_xor(bright, ids, differ);
+  EXPECT_LT(cv::countNonZero(differ), 0.03 * cv::countNonZero(ids));
+  EXPECT_NEAR(b.box.x, cv::boundingRect(bright).x, 1);
+  EXPECT_NEAR(b.box.y, cv::boundingRect(bright).y, 1);
+  EXPECT_NEAR(b.box.br().x, cv::boundingRect(bright).br().x, 1);
+  EXPECT_NEAR(b.box.br().y, cv::boundingRect(bright).br().y, 1);
+  EXPECT_NE(b.box, square) << "barrel distortion pulls the square towards the centre";
+  EXPECT_EQ(b.visible_px, cv::countNonZero(ids));
+  EXPECT_LT(b.visible_px, square.area());  // barrel: smaller towards the corners
+  EXPECT_NEAR(b.unoccluded_px, 2 * b.visible_px, 1);
+  EXPECT_EQ(b.visible_fraction, 0.5);
+  EXPECT_EQ(b.range_m, 20);
+  // Depth went with the ids; the black margin has no depth.
+  EXPECT_EQ(cv::countNonZero((bent.depth_m == 20.0f) != ids), 0);
+  EXPECT_EQ(bent.depth_m.at<float>(0, 0), 0.0f);
+  // No distortion: the truth is unchanged.
+  const GroundTruth same = DistortGroundTruth(truth, pinhole, pinhole);
+  EXPECT_EQ(same.labels[0].box, square);
+  EXPECT_EQ(cv::countNonZero(same.object_id != truth.object_id), 0);
 }
 
 TEST(LensDistortionTest, ZeroCoefficientsAreTheIdentity) {

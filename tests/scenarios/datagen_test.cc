@@ -85,6 +85,7 @@ randomize:
   camera: {pitch_deg: [-2, 4]}
   environment: {time_of_day_h: [9, 15], ambient: [0.9, 1.1], ground: [ground, meadow, gravel]}
   injectors:
+    - {type: lens_distortion, k1: {uniform: [-0.2, -0.1]}}
     - {type: gaussian_noise, variance: {uniform: [0.001, 0.003]}, probability: 0.7}
 )");
     auto spec = LoadDatagenSpec(dir_ / "spec.yaml");

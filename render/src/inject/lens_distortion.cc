@@ -35,6 +35,31 @@ MapKey KeyOf(const CameraModel& m) {
   return {m.width(), m.height(), m.fx(), m.fy(), m.cx(), m.cy(), m.distortion()};
 }
 
+// For every output pixel of `target`, where the `source` image shows the
+// direction that pixel sees (kOutside where it sees beyond the image).
+void DistortionMaps(const CameraModel& source, const CameraModel& target, cv::Mat& map_x,
+                    cv::Mat& map_y) {
+  const int w = source.width(), h = source.height();
+  map_x.create(h, w, CV_32F);
+  map_y.create(h, w, CV_32F);
+  for (int r = 0; r < h; ++r) {
+    float* mx = map_x.ptr<float>(r);
+    float* my = map_y.ptr<float>(r);
+    for (int c = 0; c < w; ++c) {
+      const Vec2 xy = target.Undistort(
+          Vec2((c - target.cx()) / target.fx(), (r - target.cy()) / target.fy()));
+      const std::optional<Vec2> uv = source.Project(Vec3(xy.x(), xy.y(), 1));
+      if (!uv || !source.InImage(*uv)) {
+        mx[c] = my[c] = kOutside;
+        continue;
+      }
+      // Between the outer pixel centres and edges: the edge pixel (replicate).
+      mx[c] = static_cast<float>(std::clamp(uv->x(), 0.0, w - 1.0));
+      my[c] = static_cast<float>(std::clamp(uv->y(), 0.0, h - 1.0));
+    }
+  }
+}
+
 class LensDistortion final : public Injector {
  public:
   explicit LensDistortion(const LensDistortionOptions& o) : options_(o) {}
@@ -65,24 +90,8 @@ class LensDistortion final : public Injector {
   // For every output pixel, where the input image shows the direction that
   // pixel sees through the target lens.
   void BuildMaps(const CameraModel& source, const CameraModel& target) {
-    const int w = source.width(), h = source.height();
-    cv::Mat map_x(h, w, CV_32F), map_y(h, w, CV_32F);
-    for (int r = 0; r < h; ++r) {
-      float* mx = map_x.ptr<float>(r);
-      float* my = map_y.ptr<float>(r);
-      for (int c = 0; c < w; ++c) {
-        const Vec2 xy = target.Undistort(
-            Vec2((c - target.cx()) / target.fx(), (r - target.cy()) / target.fy()));
-        const std::optional<Vec2> uv = source.Project(Vec3(xy.x(), xy.y(), 1));
-        if (!uv || !source.InImage(*uv)) {
-          mx[c] = my[c] = kOutside;
-          continue;
-        }
-        // Between the outer pixel centres and edges: the edge pixel (replicate).
-        mx[c] = static_cast<float>(std::clamp(uv->x(), 0.0, w - 1.0));
-        my[c] = static_cast<float>(std::clamp(uv->y(), 0.0, h - 1.0));
-      }
-    }
+    cv::Mat map_x, map_y;
+    DistortionMaps(source, target, map_x, map_y);
     // Fixed point (1/32 px, what remap uses internally for bilinear anyway).
     cv::convertMaps(map_x, map_y, map1_, map2_, CV_16SC2);
   }
@@ -101,6 +110,40 @@ class LensDistortion final : public Injector {
 };
 
 }  // namespace
+
+GroundTruth DistortGroundTruth(const GroundTruth& truth, const CameraModel& pinhole,
+                               const CameraModel& lensed) {
+  GroundTruth out = truth;
+  // New buffers: the copy shares the input's pixels, which remap would
+  // overwrite while reading them.
+  out.depth_m = cv::Mat();
+  out.object_id = cv::Mat();
+  const cv::Mat& ids = truth.object_id.empty() ? truth.depth_m : truth.object_id;
+  if (ids.empty() || ids.cols != pinhole.width() || ids.rows != pinhole.height()) return truth;
+  cv::Mat map_x, map_y;
+  DistortionMaps(pinhole, lensed, map_x, map_y);
+  // Nearest neighbour: ids are labels, not values to blend.
+  if (!truth.depth_m.empty()) {
+    cv::remap(truth.depth_m, out.depth_m, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+              cv::Scalar::all(0));
+  }
+  if (truth.object_id.empty()) return out;
+  cv::remap(truth.object_id, out.object_id, map_x, map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+            cv::Scalar::all(0));
+  for (ObjectLabel& label : out.labels) {
+    if (!label.in_view) continue;
+    const cv::Mat mine = out.object_id == label.label_id;
+    const int px = cv::countNonZero(mine);
+    if (label.visible_px > 0 && label.unoccluded_px > 0) {
+      label.unoccluded_px = static_cast<int>(
+          std::lround(label.unoccluded_px * static_cast<double>(px) / label.visible_px));
+    }
+    label.visible_px = px;
+    label.in_view = px > 0;
+    label.box = px > 0 ? cv::boundingRect(mine) : cv::Rect();
+  }
+  return out;
+}
 
 Status LensDistortionOptions::Validate() const {
   const std::pair<const char*, double> coefficients[] = {

@@ -21,7 +21,8 @@
 // intrinsics and coefficients.
 //
 // Ground truth (GroundTruth depth, object ids, label boxes) stays in the
-// rendered pinhole geometry.
+// rendered pinhole geometry; DistortGroundTruth takes it through the same
+// lens, for labels that must match the distorted image (datagen).
 #pragma once
 
 #include <memory>
@@ -50,5 +51,17 @@ struct LensDistortionOptions {
   Status ValidateFor(const CameraModel& camera) const;
 };
 std::unique_ptr<Injector> CreateLensDistortion(const LensDistortionOptions& options);
+
+// The ground truth of a frame rendered through `pinhole` as the lens of
+// `lensed` (the same intrinsics, with distortion) shows it: the injector's
+// mapping, sampled by nearest neighbour for the object ids and the depth
+// (0 where the lens sees beyond the render); each label's box, visible_px
+// and in_view recomputed from the resampled ids, unoccluded_px scaled by
+// the same area ratio (visible_fraction kept: the warp is smooth at the
+// scale of an object). Other fields (pose, range, bearing) describe the
+// scene, not the image, and are kept. Truth without ids or depth keeps its
+// labels.
+GroundTruth DistortGroundTruth(const GroundTruth& truth, const CameraModel& pinhole,
+                               const CameraModel& lensed);
 
 }  // namespace uavtb::render
