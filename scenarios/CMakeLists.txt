@@ -27,6 +27,8 @@ add_library(uavtb_scenarios
   src/injector_registry.cc
   src/loader.cc
   src/loader_airframe.cc
+  src/loader_cameras.cc
+  src/loader_controllers.cc
   src/loader_environment.cc
   src/loader_perception.cc
   src/yaml_reader.cc

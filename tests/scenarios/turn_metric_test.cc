@@ -56,7 +56,9 @@ TEST(TurnMetricTest, FollowersWhoseLeaderNeverTurnedLeaveTheDelayToTheOthers) {
     followers[2].AddHeading(t, Yaw(t), Yaw(t - 0.2), true);
   }
   for (const MetricValue& v : WorstOf(followers)) {
-    if (v.name == "turn_detection_delay_s") EXPECT_NEAR(v.value, 0.4, 0.03);
+    if (v.name == "turn_detection_delay_s") {
+      EXPECT_NEAR(v.value, 0.4, 0.03);
+    }
   }
 }
 
