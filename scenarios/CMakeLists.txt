@@ -44,6 +44,8 @@ add_library(uavtb_scenarios
   src/plot.cc
   src/run_plots.cc
   src/tune.cc
+  src/tune_outputs.cc
+  src/tune_spec.cc
   src/tune_batch.cc
   src/video.cc)
 target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

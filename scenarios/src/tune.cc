@@ -1,73 +1,26 @@
 #include "uavtb/scenarios/tune.h"
 
-#include <nlopt.hpp>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <nlopt.hpp>
 
-#include "option_fields.h"
 #include "tune_batch.h"
-#include "uavtb/core/atomic_file.h"
+#include "tune_internal.h"
 #include "uavtb/core/rng.h"
-#include "uavtb/scenarios/loader.h"
-#include "uavtb/scenarios/plot.h"
 #include "uavtb/scenarios/runner.h"
-#include "yaml_reader.h"
 
 namespace uavtb::scenarios {
 namespace {
 
+using tune_internal::FindGain;
+using tune_internal::kFailedCost;
+using tune_internal::WriteOutputs;
+
 namespace fs = std::filesystem;
-using yaml_reader::Document;
-using yaml_reader::Keys;
-using yaml_reader::Map;
-using yaml_reader::Value;
-
-Keys Views(const std::vector<std::string>& names) { return Keys(names.begin(), names.end()); }
-
-const Keys kMethods = {"grid", "random", "bobyqa", "cobyla", "neldermead", "sbplx", "crs2", "isres"};
-
-// The FormationOptions field behind a tunable key, and its YAML block.
-struct GainField {
-  double control::FormationOptions::*member = nullptr;
-  const char* block = nullptr;  // "gains" | "limits"
-};
-
-std::optional<GainField> FindGain(std::string_view key) {
-  for (const auto& f : option_fields::kGainFields) {
-    if (f.key == key) return GainField{std::get<double control::FormationOptions::*>(f.member), "gains"};
-  }
-  for (const auto& f : option_fields::kLimitFields) {
-    if (f.key == key) return GainField{std::get<double control::FormationOptions::*>(f.member), "limits"};
-  }
-  return std::nullopt;
-}
-
-Keys GainKeys() {
-  Keys keys;
-  for (const auto& f : option_fields::kGainFields) keys.push_back(f.key);
-  for (const auto& f : option_fields::kLimitFields) keys.push_back(f.key);
-  return keys;
-}
-
-std::vector<std::uint64_t> ReadSeeds(const Map& m, std::string_view key) {
-  std::vector<std::uint64_t> seeds;
-  if (auto list = m.Get(key)) {
-    for (const Value& item : list->AsList().value_or(std::vector<Value>{})) {
-      if (auto s = item.AsUint64()) seeds.push_back(*s);
-    }
-    if (seeds.empty() && !list->failed()) list->Fail(std::string(key) + " must list at least one seed");
-  }
-  return seeds;
-}
 
 Scenario WithGains(const TuneSpec& spec, const std::vector<double>& gains) {
   Scenario s = spec.scenario;
@@ -91,8 +44,6 @@ std::string RunFolderName(const char* prefix, int index, int width) {
   std::snprintf(name, sizeof name, "%s-%0*d", prefix, width, index);
   return name;
 }
-
-constexpr double kFailedCost = 1e9;  // a run without a report (or a NaN metric)
 
 class Evaluator {
  public:
@@ -259,230 +210,12 @@ std::vector<std::vector<double>> GridPoints(const TuneSpec& spec) {
   return points;
 }
 
-// The scenario file with the best gains written into every formation controller.
-std::string BestScenarioYaml(const TuneSpec& spec, const std::vector<double>& gains) {
-  YAML::Node root = YAML::LoadFile(spec.scenario_file.string());
-  for (YAML::Node c : root["controllers"]) {
-    for (size_t i = 0; i < spec.gains.size(); ++i) {
-      c[FindGain(spec.gains[i].name)->block][spec.gains[i].name] = gains[i];
-    }
-  }
-  YAML::Emitter out;
-  out.SetDoublePrecision(10);
-  out << root;
-  return "# " + spec.scenario.name + " with the gains found by `uavtb tune " +
-         spec.source.filename().string() + "`\n" + out.c_str() + "\n";
-}
-
-Status WriteOutputs(const TuneSpec& spec, const TuneResult& r) {
-  std::string csv = "evaluation";
-  for (const auto& g : spec.gains) csv += "," + g.name;
-  csv += ",seed";
-  for (const auto& c : spec.cost) csv += "," + c.first;
-  csv += ",cost\n";
-  char num[64];
-  auto fmt = [&](double v) {
-    std::snprintf(num, sizeof num, "%.10g", v);
-    return std::string(num);
-  };
-  for (const auto& e : r.evaluations) {
-    for (size_t s = 0; s < e.metrics.size(); ++s) {
-      // Appended piecewise: "," + std::string trips GCC 12's -Wrestrict.
-      csv += std::to_string(e.index);
-      for (const double g : e.gains) csv.append(",").append(fmt(g));
-      csv.append(",").append(std::to_string(spec.seeds[s]));
-      for (const double m : e.metrics[s]) csv.append(",").append(fmt(m));
-      csv.append(",").append(fmt(e.cost)).append("\n");
-    }
-  }
-  if (Status st = WriteFileAtomic(r.out_dir / "tune.csv", csv); !st.ok()) return st;
-
-  const TuneEvaluation& best = r.evaluations[r.best];
-  nlohmann::ordered_json j;
-  j["scenario"] = spec.scenario.name;
-  j["method"] = spec.method;
-  j["seeds"] = spec.seeds;
-  j["evaluations"] = r.evaluations.size();
-  auto gains_json = [&](const std::vector<double>& g) {
-    nlohmann::ordered_json o = nlohmann::ordered_json::object();
-    for (size_t i = 0; i < g.size(); ++i) o[spec.gains[i].name] = g[i];
-    return o;
-  };
-  j["best"] = {{"evaluation", best.index}, {"gains", gains_json(best.gains)}, {"cost", best.cost}};
-  j["default"] = {{"gains", gains_json(r.default_gains)}, {"cost", r.default_cost}};
-  if (!spec.held_out_seeds.empty()) {
-    nlohmann::ordered_json h;
-    h["seeds"] = spec.held_out_seeds;
-    for (size_t k = 0; k < spec.cost.size(); ++k) {
-      h["default"][spec.cost[k].first] = r.held_out_default[k];
-      h["best"][spec.cost[k].first] = r.held_out_best[k];
-    }
-    j["held_out"] = h;
-  }
-  if (Status st = WriteFileAtomic(r.out_dir / "tune.json", j.dump(2) + "\n"); !st.ok()) return st;
-  if (Status st = WriteFileAtomic(r.out_dir / "best.yaml", BestScenarioYaml(spec, best.gains));
-      !st.ok()) {
-    return st;
-  }
-
-  PlotSpec cost;
-  cost.title = "tune: cost per evaluation (" + spec.method + ")";
-  cost.x_label = "evaluation";
-  cost.y_label = "cost";
-  PlotSeries each, best_so_far;
-  each.label = "cost";
-  best_so_far.label = "best so far";
-  each.points = true;
-  best_so_far.color = cv::Scalar(40, 160, 40);
-  double running = std::numeric_limits<double>::infinity();
-  for (const auto& e : r.evaluations) {
-    if (e.cost >= kFailedCost) continue;
-    running = std::min(running, e.cost);
-    each.x.push_back(e.index);
-    each.y.push_back(e.cost);
-    best_so_far.x.push_back(e.index);
-    best_so_far.y.push_back(running);
-  }
-  cost.series = {each, best_so_far};
-  cost.hlines.push_back({r.default_cost, "scenario's own gains"});
-  if (Status st = WritePlotPng(cost, r.out_dir / "cost.png"); !st.ok()) return st;
-
-  if (spec.gains.size() == 2) {
-    // Cost landscape: every evaluated point, coloured by cost quintile.
-    std::vector<double> costs;
-    for (const auto& e : r.evaluations) {
-      if (e.cost < kFailedCost) costs.push_back(e.cost);
-    }
-    std::sort(costs.begin(), costs.end());
-    PlotSpec land;
-    land.title = "tune: cost landscape";
-    land.x_label = spec.gains[0].name;
-    land.y_label = spec.gains[1].name;
-    const cv::Scalar colours[5] = {{40, 160, 40}, {60, 200, 160}, {40, 200, 230},
-                                   {30, 140, 240}, {40, 40, 200}};
-    for (int q = 0; q < 5 && !costs.empty(); ++q) {
-      const double lo = costs[costs.size() * q / 5];
-      const double hi = costs[std::min(costs.size() - 1, costs.size() * (q + 1) / 5)];
-      PlotSeries s;
-      s.label = "cost ";
-      s.label += FormatNumber(lo);
-      s.label += " .. ";
-      s.label += FormatNumber(hi);
-      s.points = true;
-      s.color = colours[q];
-      for (const auto& e : r.evaluations) {
-        const bool in = e.cost >= lo && (q == 4 ? e.cost <= hi : e.cost < hi);
-        if (e.cost < kFailedCost && in) {
-          s.x.push_back(e.gains[0]);
-          s.y.push_back(e.gains[1]);
-        }
-      }
-      if (!s.x.empty()) land.series.push_back(s);
-    }
-    PlotSeries star;
-    star.label = "best";
-    star.points = true;
-    star.color = cv::Scalar(0, 0, 0);
-    star.x = {best.gains[0]};
-    star.y = {best.gains[1]};
-    land.series.push_back(star);
-    if (Status st = WritePlotPng(land, r.out_dir / "landscape.png"); !st.ok()) return st;
-  }
-  return Status::Ok();
-}
-
 }  // namespace
-
-StatusOr<TuneSpec> LoadTuneSpec(const fs::path& path) {
-  const std::string name = path.string();
-  std::ifstream in(path);
-  if (!in) return Status::Error(InputErrorMessage(name, 0, "", "tune spec not found"));
-  std::stringstream text;
-  text << in.rdbuf();
-  StatusOr<YAML::Node> root = yaml_reader::ParseMappingDocument(text.str(), name);
-  if (!root.ok()) return root.status();
-  Document doc(name);
-  TuneSpec spec;
-  spec.source = path;
-  try {
-    const Value top(doc, root.value(), "", root.value().Mark().line + 1);
-    const std::optional<Map> m =
-        Map::Open(top, {"scenario", "seeds", "held_out_seeds", "gains", "cost", "method", "budget",
-                        "grid_points", "seed"},
-                  {"scenario", "gains", "cost"});
-    if (m) {
-      std::string file;
-      m->Read("scenario", file);
-      spec.scenario_file = path.parent_path() / file;
-      if (!doc.failed()) {
-        std::error_code ec;
-        if (!fs::is_regular_file(spec.scenario_file, ec)) {
-          m->Get("scenario")->Fail("scenario file '" + spec.scenario_file.string() + "' not found");
-        } else if (auto s = LoadScenarioFile(spec.scenario_file); !s.ok()) {
-          return s.status();
-        } else {
-          spec.scenario = s.value();
-          if (spec.scenario.controllers.empty()) {
-            m->Get("scenario")->Fail("the scenario has no formation controller to tune");
-          }
-        }
-      }
-      if (auto seeds = ReadSeeds(*m, "seeds"); !seeds.empty()) spec.seeds = seeds;
-      spec.held_out_seeds = ReadSeeds(*m, "held_out_seeds");
-      if (const std::optional<Map> g = Map::Open(*m->Get("gains"), GainKeys())) {
-        for (const std::string_view key : GainKeys()) {
-          const auto v = g->Get(key);
-          if (!v) continue;
-          const auto list = v->AsList();
-          if (!list) break;
-          if (list->size() != 2) {
-            v->Fail("a gain is [low, high], got " + std::to_string(list->size()) + " values");
-            break;
-          }
-          TuneGain gain{std::string(key), 0, 0, v->line()};
-          gain.lo = (*list)[0].AsNumber().value_or(0);
-          gain.hi = (*list)[1].AsNumber().value_or(0);
-          if (!doc.failed() && !(gain.hi > gain.lo)) {
-            v->Fail("high must be > low, got [" + FormatNumber(gain.lo) + ", " +
-                    FormatNumber(gain.hi) + "]");
-          }
-          spec.gains.push_back(gain);
-        }
-        if (!doc.failed() && spec.gains.empty()) m->Get("gains")->Fail("name at least one gain");
-      }
-      if (const std::optional<Map> c = Map::Open(*m->Get("cost"), Views(KnownMetrics()))) {
-        for (const std::string& metric : KnownMetrics()) {
-          double w = 0;
-          if (!c->Has(metric)) continue;
-          c->Read(metric, w, yaml_reader::Above(0));
-          spec.cost.push_back({metric, w});
-        }
-        if (!doc.failed() && spec.cost.empty()) m->Get("cost")->Fail("weight at least one metric");
-      }
-      m->ReadChoice("method", spec.method, kMethods, "tune method");
-      m->Read("budget", spec.budget, yaml_reader::Closed(1, 100000));
-      m->Read("grid_points", spec.grid_points, yaml_reader::Closed(1, 1000));
-      m->Read("seed", spec.seed);
-      if (!doc.failed() && spec.method == "grid") {
-        double points = 1;
-        for (size_t i = 0; i < spec.gains.size(); ++i) points *= spec.grid_points;
-        if (points > spec.budget) {
-          m->Get("method")->Fail("the grid has " + FormatNumber(points) +
-                                 " points, more than the budget (" + std::to_string(spec.budget) +
-                                 ")");
-        }
-      }
-    }
-  } catch (const YAML::Exception& e) {
-    doc.Fail(e.mark.line + 1, "", e.msg);
-  }
-  if (doc.failed()) return doc.status();
-  return spec;
-}
 
 StatusOr<TuneResult> Tune(const TuneSpec& spec, const TuneOptions& options) {
   TuneResult r;
-  r.out_dir = options.out_dir.empty() ? fs::path("out") / "tune" / spec.scenario.name : options.out_dir;
+  r.out_dir =
+      options.out_dir.empty() ? fs::path("out") / "tune" / spec.scenario.name : options.out_dir;
   std::error_code ec;
   fs::create_directories(r.out_dir, ec);
   if (ec) return Status::Error("cannot create output folder " + r.out_dir.string());
@@ -541,7 +274,8 @@ StatusOr<TuneResult> Tune(const TuneSpec& spec, const TuneOptions& options) {
   if (r.best < 0) return Status::Internal("no evaluation finished");
   if (!spec.held_out_seeds.empty()) {
     const std::vector<double>& best = r.evaluations[r.best].gains;
-    if (Status st = eval.Prefetch({r.default_gains, best}, spec.held_out_seeds); !st.ok()) return st;
+    if (Status st = eval.Prefetch({r.default_gains, best}, spec.held_out_seeds); !st.ok())
+      return st;
     r.held_out_default = eval.Means(r.default_gains, spec.held_out_seeds, nullptr).value();
     r.held_out_best = eval.Means(best, spec.held_out_seeds, nullptr).value();
   }
