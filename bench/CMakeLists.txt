@@ -40,3 +40,9 @@ target_link_libraries(bench_leader_pipeline PRIVATE uavtb_perception opencv_imgp
                                             benchmark::benchmark uavtb_warnings)
 target_include_directories(bench_leader_pipeline PRIVATE ${UAVTB_SOURCE_DIR}/tests/perception)
 target_compile_definitions(bench_leader_pipeline PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")
+
+# The DM642 fixed-point kernels (emulated) beside their float/OpenCV twins,
+# per 640 x 480 frame.
+add_executable(bench_dm642 bench_dm642.cc)
+target_link_libraries(bench_dm642 PRIVATE uavtb_dm642 uavtb_dm642_host uavtb_perception
+                                  opencv_imgproc benchmark::benchmark uavtb_warnings)

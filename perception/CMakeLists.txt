@@ -30,3 +30,26 @@ target_include_directories(uavtb_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(uavtb_perception PUBLIC uavtb_render opencv_core opencv_imgproc
                                        PRIVATE opencv_video opencv_calib3d opencv_features2d
                                                uavtb_warnings)
+
+# Fixed-point DM642 kernels (ARCHITECTURE.md: Fixed-point kernels): C11, no
+# floating point. With GCC on x86 -mgeneral-regs-only makes any float or
+# double in these objects a build error.
+add_library(uavtb_dm642 STATIC
+  src/dm642/bgsub.c
+  src/dm642/components.c
+  src/dm642/filters.c
+  src/dm642/mean_shift.c
+  src/dm642/moments.c
+  src/dm642/morphology.c
+  src/dm642/zernike.c)
+set_target_properties(uavtb_dm642 PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_include_directories(uavtb_dm642 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(uavtb_dm642 PRIVATE uavtb_warnings)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  target_compile_options(uavtb_dm642 PRIVATE -mgeneral-regs-only)
+endif()
+# The host side of the kernels: tables built in floating point from the
+# float references (on the board, constants computed offline).
+add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc)
+target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 PRIVATE uavtb_perception uavtb_warnings)

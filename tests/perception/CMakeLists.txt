@@ -24,3 +24,22 @@ uavtb_add_test(leader_test
 uavtb_add_test(leader_moments_test SOURCES leader_moments_pipeline_test.cc
   LIBS uavtb_perception opencv_imgproc LABELS unit)
 target_include_directories(leader_moments_test PRIVATE ${UAVTB_SOURCE_DIR}/perception/src)
+# DM642 fixed-point kernels: the C64x emulation on hand-worked vectors; the
+# kernels against their float references and against golden vectors
+# (tests/data/dm642); and the check that a float in a kernel object fails
+# the build (-mgeneral-regs-only).
+uavtb_add_test(dm642_test
+  SOURCES dm642_intrinsics_test.cc dm642_kernels_test.cc dm642_moments_test.cc dm642_golden_test.cc
+          dm642_zernike_test.cc dm642_mean_shift_test.cc leader_shapes.cc
+  LIBS uavtb_dm642 uavtb_dm642_host uavtb_perception opencv_imgproc LABELS unit)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  # Compiles a float-using file with the kernel library's own options: passes
+  # only on the compiler's float diagnostic, so it fails if the option is
+  # dropped from uavtb_dm642 (or the file fails for any other reason).
+  add_test(NAME dm642_float_use_fails_build
+           COMMAND ${CMAKE_C_COMPILER} "$<TARGET_PROPERTY:uavtb_dm642,COMPILE_OPTIONS>" -c
+                   ${UAVTB_SOURCE_DIR}/tests/data/dm642/uses_float.c -o uses_float.o
+           COMMAND_EXPAND_LISTS)
+  set_tests_properties(dm642_float_use_fails_build PROPERTIES
+                       PASS_REGULAR_EXPRESSION "with SSE disabled" LABELS unit)
+endif()
