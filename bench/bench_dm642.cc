@@ -2,10 +2,16 @@
 // SIMD or floating point, -mgeneral-regs-only), beside the float/OpenCV
 // kernels they reproduce, per 640 x 480 frame. Host times say what the
 // emulation costs in a simulation run; they are not DM642 times. Reported as
-// the median of 3 repetitions, in ms.
+// the median of 3 repetitions, in ms. Each fixed kernel's row also carries
+// `dm642_model_ms`, the DM642 timing model's prediction (dm642/timing_model.h)
+// for the same call on the board; BM_LeaderFrame_Model gives the leader
+// pipeline's predicted frame, kernel by kernel, beside the paper's 67.3 ms.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cctype>
 #include <opencv2/imgproc.hpp>
+#include <string>
 #include <vector>
 
 #include "uavtb/perception/bgsub/background_subtractor.h"
@@ -15,6 +21,7 @@
 #include "uavtb/perception/dm642/mean_shift.h"
 #include "uavtb/perception/dm642/moments.h"
 #include "uavtb/perception/dm642/morphology.h"
+#include "uavtb/perception/dm642/timing_model.h"
 #include "uavtb/perception/dm642/zernike.h"
 #include "uavtb/perception/moments/moments.h"
 #include "uavtb/perception/moments/zernike.h"
@@ -23,6 +30,23 @@
 namespace {
 
 namespace perception = uavtb::perception;
+namespace model = uavtb::perception::dm642;
+
+const model::Options kModel;
+
+void Predicted(benchmark::State& state, const model::KernelTime& t) {
+  state.counters["dm642_model_ms"] = t.ms(kModel);
+}
+
+// Runs of nonzero pixels, row by row (what the run-based kernels iterate).
+int64_t Runs(const cv::Mat& mask) {
+  int64_t runs = 0;
+  for (int r = 0; r < mask.rows; ++r) {
+    const uint8_t* row = mask.ptr(r);
+    for (int c = 0; c < mask.cols; ++c) runs += row[c] != 0 && (c == 0 || row[c - 1] == 0);
+  }
+  return runs;
+}
 
 const cv::Size kFrame(640, 480);
 
@@ -68,6 +92,7 @@ void BM_FrameDifference_Dm642(benchmark::State& state) {
     dm642_frame_difference(b.data, a.data, mask.data, static_cast<int32_t>(a.total()), 25);
     benchmark::DoNotOptimize(mask.data);
   }
+  Predicted(state, model::FrameDifferenceTime(kFrame.width, kFrame.height, kModel));
 }
 
 void BM_FrameDifference_Float(benchmark::State& state) {
@@ -86,6 +111,7 @@ void BM_ApproxMedian_Dm642(benchmark::State& state) {
                              static_cast<int32_t>(background.total()), 25);
     benchmark::DoNotOptimize(mask.data);
   }
+  Predicted(state, model::ApproxMedianTime(kFrame.width, kFrame.height, kModel));
 }
 
 void BM_ApproxMedian_Float(benchmark::State& state) {
@@ -107,6 +133,9 @@ void BM_PackUnpack_Dm642(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(out.data);
   }
+  Predicted(state, {"pack + unpack",
+                    model::PackMaskTime(kFrame.width, kFrame.height, kModel).cycles() +
+                        model::UnpackMaskTime(kFrame.width, kFrame.height, kModel).cycles()});
 }
 
 void BM_Erode3x3_Dm642(benchmark::State& state) {
@@ -116,6 +145,7 @@ void BM_Erode3x3_Dm642(benchmark::State& state) {
     dm642_erode_3x3(bits.data(), out.data(), kFrame.width, kFrame.height);
     benchmark::DoNotOptimize(out.data());
   }
+  Predicted(state, model::Morphology3x3Time(kFrame.width, kFrame.height, kModel));
 }
 
 void BM_Erode3x3_OpenCv(benchmark::State& state) {
@@ -136,6 +166,7 @@ void BM_Components_Dm642(benchmark::State& state) {
     benchmark::DoNotOptimize(dm642_component_boxes(bits.data(), kFrame.width, kFrame.height,
                                                    runs.data(), 20000, boxes.data(), 4000));
   }
+  Predicted(state, model::ComponentsTime(kFrame.width, kFrame.height, Runs(LeaderMask()), kModel));
 }
 
 void BM_Components_OpenCv(benchmark::State& state) {
@@ -161,6 +192,8 @@ void BM_Moments_Dm642(benchmark::State& state) {
     dm642_central_moments_from_raw(&raw, &central);
     benchmark::DoNotOptimize(dm642_tilt_q30(&central));
   }
+  Predicted(state,
+            model::MomentsTime(box.cols, box.rows, Runs(box), cv::countNonZero(box), kModel));
 }
 
 void BM_Moments_Float(benchmark::State& state) {
@@ -187,6 +220,8 @@ void BM_Zernike_Dm642(benchmark::State& state) {
                                  tables.data(), grid.data(), magnitudes);
     benchmark::DoNotOptimize(magnitudes[0]);
   }
+  Predicted(state,
+            model::ZernikeTime(box.cols, box.rows, Runs(box), cv::countNonZero(box), kModel));
 }
 
 void BM_Zernike_Float(benchmark::State& state) {
@@ -207,13 +242,16 @@ void BM_MeanShift_Dm642(benchmark::State& state) {
   dm642_mean_shift_init(frames[0].data, static_cast<int32_t>(frames[0].step), kFrame.width,
                         kFrame.height, start, 4, &model);
   int i = 0;
+  int64_t iterations = 0;  // of the last update (the two frames alternate)
   for (auto _ : state) {
     dm642_rect window = start;
     int32_t rho_q15;
-    benchmark::DoNotOptimize(dm642_mean_shift_track(frames[i++ % 2].data, kFrame.width,
-                                                    kFrame.width, kFrame.height, &model, 10,
-                                                    &window, &rho_q15));
+    iterations = dm642_mean_shift_track(frames[i++ % 2].data, kFrame.width, kFrame.width,
+                                        kFrame.height, &model, 10, &window, &rho_q15);
+    benchmark::DoNotOptimize(iterations);
   }
+  Predicted(state, model::MeanShiftTime(start.width, start.height, std::max<int64_t>(1, iterations),
+                                        16, kModel));
 }
 
 void BM_MeanShift_Float(benchmark::State& state) {
@@ -243,6 +281,7 @@ void BM_Sobel_Dm642(benchmark::State& state) {
     ByLines(grey, out, dm642_sobel_3x3_line);
     benchmark::DoNotOptimize(out.data);
   }
+  Predicted(state, model::Sobel3x3Time(kFrame.width, kFrame.height, kModel));
 }
 
 void BM_Sobel_OpenCv(benchmark::State& state) {
@@ -264,6 +303,7 @@ void BM_Median3x3_Dm642(benchmark::State& state) {
     ByLines(grey, out, dm642_median_3x3_line);
     benchmark::DoNotOptimize(out.data);
   }
+  Predicted(state, model::Median3x3Time(kFrame.width, kFrame.height, kModel));
 }
 
 void BM_Median3x3_OpenCv(benchmark::State& state) {
@@ -273,6 +313,38 @@ void BM_Median3x3_OpenCv(benchmark::State& state) {
     cv::medianBlur(grey, out, 3);
     benchmark::DoNotOptimize(out.data);
   }
+}
+
+// The leader pipeline's frame on the board as the model predicts it, for
+// the bench scene (runs, box and pixel counts from LeaderMask()); the time
+// measured here is only the model's own cost. The stabiliser is not in it.
+void BM_LeaderFrame_Model(benchmark::State& state) {
+  const cv::Mat mask = LeaderMask();
+  model::LeaderFrame frame;
+  frame.width = kFrame.width;
+  frame.height = kFrame.height;
+  frame.mask_runs = Runs(mask);
+  frame.box_width = kLeaderBox.width;
+  frame.box_height = kLeaderBox.height;
+  frame.box_runs = Runs(mask(kLeaderBox));
+  frame.object_pixels = cv::countNonZero(mask(kLeaderBox));
+  auto predicted = model::PredictLeaderFrame(frame, kModel);
+  for (auto _ : state) {
+    predicted = model::PredictLeaderFrame(frame, kModel);
+    benchmark::DoNotOptimize(predicted);
+  }
+  if (!predicted.ok()) {
+    state.SkipWithError(predicted.status().message().c_str());
+    return;
+  }
+  for (const model::KernelTime& k : predicted->kernels) {
+    std::string name = k.name;
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+    state.counters[name + "_ms"] += k.ms(kModel);
+  }
+  state.counters["total_ms"] = predicted->total_ms;
+  state.counters["paper_ms"] = model::kPaperLeaderFrameMs;
 }
 
 void Configure(benchmark::internal::Benchmark* b) {
@@ -298,6 +370,7 @@ BENCHMARK(BM_Sobel_Dm642)->Apply(Configure);
 BENCHMARK(BM_Sobel_OpenCv)->Apply(Configure);
 BENCHMARK(BM_Median3x3_Dm642)->Apply(Configure);
 BENCHMARK(BM_Median3x3_OpenCv)->Apply(Configure);
+BENCHMARK(BM_LeaderFrame_Model)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

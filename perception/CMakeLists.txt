@@ -51,5 +51,6 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64
 endif()
 # The host side of the kernels: tables built in floating point from the
 # float references (on the board, constants computed offline).
-add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc)
-target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 PRIVATE uavtb_perception uavtb_warnings)
+# The DM642 timing model (dm642/timing_model.h) is host code too.
+add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc src/dm642/timing_model.cc)
+target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 uavtb_core PRIVATE uavtb_perception uavtb_warnings)
