@@ -2,14 +2,30 @@
 # vehicle 1 leads; 2 and 3 follow 1, 4 follows 2, 5 and 6 follow 3, each
 # watching its own leader through a gimballed camera and the leader_moments
 # pipeline (approximate median, Zernike identification against a table of
-# its own leader's airframe, mean shift, Zernike pose look-up), 18 m behind,
-# 0 to 12 m to the side and 3 m below it; the offsets keep every leader
-# clear of the vehicles behind it in its follower's view (a leader straight
-# in front of its own leader would merge with it). Every vehicle is a
+# its own leader's airframe, mean shift, Zernike pose look-up), 18 m behind
+# it, 6 to 12 m to the side and 3 to 6 m below. Every vehicle is a
 # different multirotor class with its own livery, so a follower's table
-# knows only its own leader, and the topology's expected position picks it
-# when two look alike. Vehicle 1 flies east for 33 s, turns 45 degrees left,
-# and after 40 s more 45 degrees right again, over 120 s.
+# knows only its own leader. Vehicle 1 flies east for 33 s, turns 45
+# degrees left, and after 40 s more 45 degrees right again, over 120 s.
+#
+# Geometry: a follower whose line of sight to its leader passes near
+# vehicle 1 sees the two merge (the range from a merged blob is 30 %
+# short). Seen from 18 m behind and 12 m to the right of vehicle 3,
+# vehicle 1 is exactly behind 3 (as from left of 2, behind 2), so the second
+# row flies inside the first row's tracks: 4 right of 2, 5 and 6 left of
+# 3, each leader 28 to 34 degrees from vehicle 1 in its follower's view.
+# (6 m right of 3, where vehicle 6 first flew, they were 8 degrees apart
+# and merged whenever the formation was 2 m off.) 5 flies 3 m below the
+# others of its row.
+#
+# The second row keys its offset on the course of a follower, which noise
+# in that follower's commands swings by degrees (18 m behind, a degree is
+# 0.3 m): the trackers trust the range from area less (size_sigma_px 2;
+# vehicle 5 sees vehicle 3 nearly edge-on, 3) and the leader's
+# acceleration less (accel_sigma 1.5), a blob no table entry matches gives
+# a bearing only (range_from_width: false), and the formation's heading
+# tracker averages over 1 s and turns at most 20 deg/s (vehicle 1 turns
+# at 9 deg/s).
 # Keys: docs/scenarios.md.
 name: six_vehicle_topology
 description: the paper's Fig. 1 topology (2,3 follow 1; 4 follows 2; 5,6 follow 3) from cameras alone, 120 s, two turns
@@ -40,15 +56,15 @@ vehicles:
     livery: [0.55, 0.1, 0.75]
     airframe: {class: quad_h_cine, size_m: 2.0}
   - name: v4
-    start: {position: [-36, 12, 30], yaw_deg: 0}
+    start: {position: [-36, 6, 30], yaw_deg: 0}
     livery: [0.1, 0.45, 0.15]
     airframe: {class: hexa_y6_coax, size_m: 2.0}
   - name: v5
-    start: {position: [-36, -6, 30], yaw_deg: 0}
+    start: {position: [-36, 0, 27], yaw_deg: 0}
     livery: [0.5, 0.25, 0.05]
     airframe: {class: octo_x8_coax, size_m: 2.0}
   - name: v6
-    start: {position: [-36, -18, 30], yaw_deg: 0}
+    start: {position: [-36, -6, 30], yaw_deg: 0}
     livery: [0.6, 0.05, 0.25]
     airframe: {class: quad_x_450, size_m: 2.0}
 
@@ -66,7 +82,8 @@ cameras:
       track: meanshift
       pose: zernike_lut
       db: 2
-      tracker: {leader_span_m: 2.0}
+      identification: {range_from_width: false}
+      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
   - name: nose
     vehicle: v3
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -80,7 +97,8 @@ cameras:
       track: meanshift
       pose: zernike_lut
       db: 2
-      tracker: {leader_span_m: 2.0}
+      identification: {range_from_width: false}
+      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
   - name: nose
     vehicle: v4
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -94,7 +112,8 @@ cameras:
       track: meanshift
       pose: zernike_lut
       db: 2
-      tracker: {leader_span_m: 2.0}
+      identification: {range_from_width: false}
+      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
   - name: nose
     vehicle: v5
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -108,7 +127,8 @@ cameras:
       track: meanshift
       pose: zernike_lut
       db: 2
-      tracker: {leader_span_m: 2.0}
+      identification: {range_from_width: false}
+      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 3.0}
   - name: nose
     vehicle: v6
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -122,18 +142,24 @@ cameras:
       track: meanshift
       pose: zernike_lut
       db: 2
-      tracker: {leader_span_m: 2.0}
+      identification: {range_from_width: false}
+      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
 
 controllers:
   - {type: formation, vehicle: v2, camera: nose, offset: [-18, 12, -3],
+     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
   - {type: formation, vehicle: v3, camera: nose, offset: [-18, -12, -3],
+     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
-  - {type: formation, vehicle: v4, camera: nose, offset: [-18, 0, -3],
+  - {type: formation, vehicle: v4, camera: nose, offset: [-18, -6, -3],
+     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
-  - {type: formation, vehicle: v5, camera: nose, offset: [-18, 6, -3],
+  - {type: formation, vehicle: v5, camera: nose, offset: [-18, 12, -6],
+     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
-  - {type: formation, vehicle: v6, camera: nose, offset: [-18, -6, -3],
+  - {type: formation, vehicle: v6, camera: nose, offset: [-18, 6, -3],
+     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
 
 expectations:

@@ -61,6 +61,7 @@ VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
     st.integral.setZero();  // the error it integrated no longer applies
     st.has_prev = false;
     st.leader_heading_rate = 0;
+    st.leader_heading_known = false;
     st.prev_leader_stamp = -1;
     if (!st.has_last) st.last.yaw_rad = YawOf(in.ego.q_world_body);
   }
@@ -73,28 +74,55 @@ VelocityCommand LostCommand(const FormationOptions& o, const FormationInput& in,
   return cmd;
 }
 
-// Heading rate of the leader from successive estimates, low-passed with time
-// constant heading_rate_tau_s (the heading itself comes from the tracker's
-// filtered velocity, so its differences are already smooth).
-// A difference above max_heading_rate is a jump of the estimate (a held
-// heading starting to follow the velocity), not a turn, and is skipped; below
+// The leader's heading psi and heading rate omega from successive
+// estimates: a critically damped alpha-beta tracker with time constant
+// tau = heading_rate_tau_s (gains 2 dt / tau and dt / tau^2 on the
+// residual against psi + omega dt), which follows a steady turn without lag
+// and passes the estimate's heading noise (~2 deg rms at 15 Hz on a leader
+// 35 deg off the line of sight, from range noise along it) only up to
+// ~1 / tau. The offset swings with psi and omega x offset feeds forward, so
+// with an 18 to 22 m offset every degree of heading noise moves the desired
+// point by ~0.35 m, and differencing the raw heading over one frame turned
+// it into metres per second of command noise, and the followers' courses,
+// which their own followers key on, with it (six_vehicle_topology).
+// A residual that the formation could not turn through in
+// kJumpHorizon_s at max_heading_rate is a jump of the estimate (a held
+// heading starting to follow the velocity, or one read from the noise of a
+// track just started on a hovering leader), not a turn; below
 // heading_rate_min_speed the heading is too uncertain to differentiate.
-void UpdateHeadingRate(const FormationOptions& o, const perception::LeaderEstimate& leader,
-                       FormationState& st) {
+// Either way omega is 0 and psi slews towards the estimate's heading at
+// max_heading_rate, the fastest the formation's frame turns: a follower
+// that snapped its offset round to a heading read from noise (a hovering
+// leader's "heading" of -160 deg, six_vehicle_topology, v6 at 0.2 s) flew
+// off and turned its camera away. The first estimate, and the first after
+// a gap of more than max_extrapolation_s, start psi at its heading.
+constexpr double kJumpHorizon_s = 1.0;
+
+void UpdateHeading(const FormationOptions& o, const perception::LeaderEstimate& leader,
+                   FormationState& st) {
   if (leader.stamp == st.prev_leader_stamp) return;
   const double dt_s = ToSeconds(leader.stamp - st.prev_leader_stamp);
-  const bool fast = leader.v_world.head<2>().norm() >= o.heading_rate_min_speed;
-  if (st.prev_leader_stamp >= 0 && dt_s > 0 && dt_s <= o.max_extrapolation_s && fast) {
-    const double raw = WrapAngle(leader.heading_rad - st.prev_leader_heading) / dt_s;
-    if (std::abs(raw) <= o.max_heading_rate) {
-      const double gain = 1.0 - std::exp(-dt_s / std::max(o.heading_rate_tau_s, 1e-6));
-      st.leader_heading_rate += gain * (raw - st.leader_heading_rate);
-    }
-  } else {
-    st.leader_heading_rate = 0;
-  }
   st.prev_leader_stamp = leader.stamp;
-  st.prev_leader_heading = leader.heading_rad;
+  if (!(st.leader_heading_known && dt_s > 0 && dt_s <= o.max_extrapolation_s)) {
+    st.leader_heading = leader.heading_rad;
+    st.leader_heading_rate = 0;
+    st.leader_heading_known = true;
+    return;
+  }
+  const double predicted = st.leader_heading + st.leader_heading_rate * dt_s;
+  const double residual = WrapAngle(leader.heading_rad - predicted);
+  const bool fast = leader.v_world.head<2>().norm() >= o.heading_rate_min_speed;
+  if (fast && std::abs(residual) <= o.max_heading_rate * kJumpHorizon_s) {
+    const double tau = std::max(o.heading_rate_tau_s, 1e-6);
+    st.leader_heading = WrapAngle(predicted + std::min(1.0, 2.0 * dt_s / tau) * residual);
+    st.leader_heading_rate += dt_s / (tau * tau) * residual;
+    return;
+  }
+  const double step = o.max_heading_rate * dt_s;
+  st.leader_heading = WrapAngle(
+      st.leader_heading +
+      std::clamp(WrapAngle(leader.heading_rad - st.leader_heading), -step, step));
+  st.leader_heading_rate = 0;
 }
 
 // Where a leader moving at v, its velocity turning at omega (rad/s, about
@@ -133,7 +161,7 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   cmd.stamp = input.now;
   cmd.mode = leader.state == perception::TrackState::kTracked ? FormationMode::kFollowing
                                                               : FormationMode::kCoasting;
-  UpdateHeadingRate(options, leader, state);
+  UpdateHeading(options, leader, state);
   // The estimate describes the leader at its stamp; bring it to now.
   const double age_s =
       std::clamp(ToSeconds(input.now - leader.stamp), 0.0, options.max_extrapolation_s);
@@ -143,7 +171,7 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   const double turn_rate = options.heading_rate_ff * state.leader_heading_rate;
   const Vec3 p_leader = leader.p_world + TurningDisplacement(leader.v_world, turn_rate, age_s);
   const Vec3 v_leader = RotZ(turn_rate * age_s) * leader.v_world;
-  const double heading = leader.heading_rad + state.leader_heading_rate * age_s;
+  const double heading = state.leader_heading + state.leader_heading_rate * age_s;
   const Vec3 offset_world = RotZ(heading) * options.offset_leader_frame;
   const Vec3 p_des = p_leader + offset_world;
   const Vec3 e = p_des - input.ego.p_world;

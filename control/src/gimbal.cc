@@ -36,6 +36,18 @@ Vec3 ExpectedLeaderPosition(const Vec3& offset_leader_frame, const Vec3& p_follo
   return p_follower_world - RotZ(leader_heading_rad) * offset_leader_frame;
 }
 
+Vec3 GimbalTarget(const Vec3& offset_leader_frame, const VehicleState& ego,
+                  const perception::LeaderEstimate* leader, Tick now, double fallback_heading_rad,
+                  double max_extrapolation_s) {
+  if (leader == nullptr || leader->state == perception::TrackState::kLost ||
+      !leader->p_world.allFinite()) {
+    return ExpectedLeaderPosition(offset_leader_frame, ego.p_world, fallback_heading_rad);
+  }
+  const double age_s = std::clamp(ToSeconds(now - leader->stamp), 0.0, max_extrapolation_s);
+  const Vec3 v = leader->v_world.allFinite() ? leader->v_world : Vec3::Zero();
+  return leader->p_world + v * age_s;
+}
+
 GimbalState StepGimbal(const GimbalOptions& o, const GimbalInput& in, const GimbalState& state,
                        double dt) {
   const Mat3 R_world_body = in.ego.q_world_body.normalized().toRotationMatrix();

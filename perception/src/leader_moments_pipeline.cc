@@ -177,8 +177,10 @@ bool MomentsPipeline::LooksLikeLast(const Blob& blob) const {
 
 // Range from the area against the nearest entry's, bearing from the
 // centroid; the detection's width is the one the filter's span-and-width
-// model turns into that range. Without a table, or when the nearest entry
-// is farther than max_pose_distance, the blob's own width gives the range.
+// model turns into that range. Without a table the blob's own width gives
+// the range; when the nearest entry is farther than max_pose_distance, the
+// width too (range_from_width), or no range: a zero-width detection, which
+// the filter takes as a bearing.
 void MomentsPipeline::Measure(const Blob& blob, const render::CameraModel& camera,
                               StageClock& clock) {
   double width_px = blob.box.width;
@@ -191,6 +193,8 @@ void MomentsPipeline::Measure(const Blob& blob, const render::CameraModel& camer
                            std::sqrt(entry.m00 / blob.area_px) * fx_ratio;
       pose_ = {true, p.angles, p.in_plane_rad, range, p.distance};
       width_px = camera.fx() * opt_.tracker.leader_span_m / range;
+    } else if (!opt_.range_from_width) {
+      width_px = 0;
     }
     clock.Lap(LeaderStage::kPose);
   }

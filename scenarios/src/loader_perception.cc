@@ -75,6 +75,7 @@ constexpr Field<LeaderMomentsOptions> kSegmentFields[] = {
 constexpr Field<LeaderMomentsOptions> kIdentificationFields[] = {
     {"max_distance", &LeaderMomentsOptions::max_identify_distance, kPositive},
     {"max_pose_distance", &LeaderMomentsOptions::max_pose_distance, kPositive},
+    {"range_from_width", &LeaderMomentsOptions::range_from_width},
     {"every_n_frames", &LeaderMomentsOptions::identify_every_n_frames, Closed(1, 1000)},
     {"object", &LeaderMomentsOptions::leader_object, AtLeast(0)},
 };

@@ -33,10 +33,9 @@ Status SteerCamera(RunState& run, ControllerStage& ctl, const control::Formation
                    double dt) {
   if (ctl.camera_stage < 0) return Status::Ok();
   CameraStage& cam = run.cameras[ctl.camera_stage];
-  const bool known = ctl.has_estimate && in.leader.state != TrackState::kLost;
-  const double heading = known ? in.leader.heading_rad : YawOf(in.ego.q_world_body);
-  const Vec3 expected = control::ExpectedLeaderPosition(ctl.config->formation.offset_leader_frame,
-                                                        in.ego.p_world, heading);
+  const Vec3 expected = control::GimbalTarget(
+      ctl.config->formation.offset_leader_frame, in.ego, ctl.has_estimate ? &in.leader : nullptr,
+      in.now, YawOf(in.ego.q_world_body), ctl.config->formation.max_extrapolation_s);
   if (cam.pipeline) cam.pipeline->SetExpectedLeader(expected);
   if (!ctl.config->gimbal) return Status::Ok();
   const sim::CameraMount& base = cam.config->mount;

@@ -21,9 +21,10 @@ std::optional<perception::LeaderEstimate> VisionEstimate(RunState& run, const Co
 // The newest radio message that has arrived by `t`, as an estimate.
 std::optional<perception::LeaderEstimate> RadioEstimate(ControllerStage& ctl, Tick t);
 
-// The point where the topology puts the leader (its estimated heading, or
-// the follower's own yaw before any estimate) becomes the camera
-// pipeline's prior, and the gimbal, if any, turns the camera towards it.
+// The held leader estimate, or without one the point where the topology
+// puts the leader from the follower's own yaw (control::GimbalTarget),
+// becomes the camera pipeline's prior, and the gimbal, if any, turns the
+// camera towards it.
 Status SteerCamera(RunState& run, ControllerStage& ctl, const control::FormationInput& in,
                    double dt);
 

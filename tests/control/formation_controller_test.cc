@@ -76,7 +76,9 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
   const double omega = 0.2;  // rad/s, leader heading rate
   VelocityCommand cmd;
   Vec3 offset_world = Vec3::Zero();
-  for (int k = 0; k <= 30; ++k) {  // 2 s of estimates at 15 Hz, controller at the same rate
+  // 4 s of estimates at 15 Hz, controller at the same rate: the heading
+  // tracker (time constant heading_rate_tau_s) has long settled.
+  for (int k = 0; k <= 60; ++k) {
     FormationInput in = InFormation(FromSeconds(1.0) + k * 66'000);
     in.leader.heading_rad = kPi / 2 + omega * ToSeconds(k * 66'000);
     in.leader.v_world =
@@ -89,8 +91,8 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
   EXPECT_NEAR(state.leader_heading_rate, omega, 1e-3);
   // omega z x offset, weighted by kff and by kd (it is also the error rate).
   const Vec3 swing = omega * Vec3(-offset_world.y(), offset_world.x(), 0);
-  const Vec3 extra = cmd.v_world - 6.0 * Vec3(std::cos(kPi / 2 + omega * 1.98),
-                                              std::sin(kPi / 2 + omega * 1.98), 0);
+  const Vec3 extra = cmd.v_world - 6.0 * Vec3(std::cos(kPi / 2 + omega * 3.96),
+                                              std::sin(kPi / 2 + omega * 3.96), 0);
   EXPECT_NEAR((extra - (opt.kff + opt.kd) * swing).norm(), 0.0, 0.05);
 
   FormationOptions no_ff = opt;
@@ -103,7 +105,13 @@ TEST(FormationControllerTest, TurningLeaderSwingsTheOffsetIntoTheFeedForward) {
     in.ego.p_world = in.leader.p_world + RotZ(in.leader.heading_rad) * opt.offset_leader_frame;
     cmd = ComputeFormation(no_ff, in, state2, 0.066);
   }
-  EXPECT_NEAR((cmd.v_world - in.leader.v_world).norm(), 0.0, 1e-9);
+  EXPECT_GT(state2.leader_heading_rate, 0.1);
+  // Without the swing term the command is the leader's velocity plus the
+  // PI action on the error (the follower moves with the leader: no D term).
+  EXPECT_NEAR((cmd.v_world - in.leader.v_world - no_ff.kp * cmd.error_world -
+               no_ff.ki * state2.integral)
+                  .norm(),
+              0.0, 1e-9);
 }
 
 TEST(FormationControllerTest, HeadingJumpOrSlowLeaderIsNotATurn) {
@@ -122,6 +130,40 @@ TEST(FormationControllerTest, HeadingJumpOrSlowLeaderIsNotATurn) {
   in.leader.heading_rad += 0.02;
   ComputeFormation(opt, in, state, kDt);
   EXPECT_EQ(state.leader_heading_rate, 0.0);
+}
+
+TEST(FormationControllerTest, AHeadingJumpTurnsTheOffsetAtMostAtTheMaximumRate) {
+  FormationOptions opt;
+  opt.max_heading_rate = 0.35;
+  FormationState state;
+  FormationInput in = InFormation();
+  ComputeFormation(opt, in, state, kDt);
+  // A fresh track on a hovering leader reads a heading from noise, 160 deg
+  // off: the offset's frame turns 0.35 rad/s towards it, not at once.
+  in.now = in.leader.stamp = in.now + 66'000;
+  in.leader.heading_rad -= DegToRad(160);
+  ComputeFormation(opt, in, state, kDt);
+  EXPECT_NEAR(state.leader_heading, kPi / 2 - 0.35 * 0.066, 1e-9);
+  EXPECT_EQ(state.leader_heading_rate, 0.0);
+}
+
+TEST(FormationControllerTest, HeadingNoiseHardlyMovesTheRateOrTheOffset) {
+  FormationOptions opt;
+  opt.heading_rate_tau_s = 1.0;
+  FormationState state;
+  double worst_rate = 0, worst_heading = 0;
+  for (int k = 0; k <= 150; ++k) {  // 10 s at 15 Hz of +-1.1 deg frame-to-frame noise
+    FormationInput in = InFormation(FromSeconds(1.0) + k * 66'000);
+    in.leader.heading_rad = kPi / 2 + (k % 2 == 0 ? 0.02 : -0.02);
+    ComputeFormation(opt, in, state, 0.066);
+    if (k > 30) {
+      worst_rate = std::max(worst_rate, std::abs(state.leader_heading_rate));
+      worst_heading = std::max(worst_heading, std::abs(state.leader_heading - kPi / 2));
+    }
+  }
+  // The raw frame-to-frame difference is +-0.6 rad/s (12 m/s of swing at 20 m).
+  EXPECT_LT(worst_rate, 0.03);
+  EXPECT_LT(worst_heading, 0.01);
 }
 
 TEST(FormationControllerTest, SaturatesHorizontalSpeedAndClimb) {

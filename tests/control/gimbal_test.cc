@@ -27,6 +27,28 @@ TEST(GimbalTest, ExpectedLeaderIsTheOffsetTakenBackInTheLeaderHeadingFrame) {
   EXPECT_NEAR((p - Vec3(5, 20, 30)).norm(), 0.0, 1e-9);
 }
 
+TEST(GimbalTest, TargetIsTheHeldEstimateElseTheTopologyPoint) {
+  const Vec3 offset(-18, 6, -3);
+  const VehicleState ego = Level(Vec3(0, 0, 27));
+  perception::LeaderEstimate leader;
+  leader.stamp = FromSeconds(1.0);
+  leader.state = perception::TrackState::kCoasting;
+  leader.p_world = Vec3(15, -10, 30);  // 13 m from where the topology puts it
+  leader.v_world = Vec3(6, 0, 0);
+  // Held: the estimate, brought 0.2 s on along its velocity.
+  EXPECT_NEAR((GimbalTarget(offset, ego, &leader, FromSeconds(1.2), 0.0) - Vec3(16.2, -10, 30))
+                  .norm(),
+              0.0, 1e-9);
+  // Lost, or none: the topology's point from the fallback heading.
+  leader.state = perception::TrackState::kLost;
+  EXPECT_NEAR((GimbalTarget(offset, ego, &leader, FromSeconds(1.2), 0.0) - Vec3(18, -6, 30)).norm(),
+              0.0, 1e-9);
+  EXPECT_NEAR((GimbalTarget(offset, ego, nullptr, 0, kPi / 2) -
+               ExpectedLeaderPosition(offset, ego.p_world, kPi / 2))
+                  .norm(),
+              0.0, 1e-9);
+}
+
 TEST(GimbalTest, FirstStepPointsTheOpticalAxisAtTheTarget) {
   GimbalInput in;
   in.ego = Level(Vec3(0, 0, 27), 0.3);

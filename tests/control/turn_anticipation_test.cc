@@ -41,8 +41,8 @@ TEST(TurnAnticipationTest, AgedEstimateOfATurningLeaderIsCarriedAlongItsArc) {
   const Turn turn;
   FormationOptions opt;
   FormationState state;
-  // Two seconds of fresh estimates at 15 Hz teach the heading rate.
-  for (int k = 0; k <= 30; ++k) {
+  // Four seconds of fresh estimates at 15 Hz teach the heading rate.
+  for (int k = 0; k <= 60; ++k) {
     const double t = k / 15.0;
     FormationInput in;
     in.now = FromSeconds(t);
@@ -54,7 +54,7 @@ TEST(TurnAnticipationTest, AgedEstimateOfATurningLeaderIsCarriedAlongItsArc) {
   ASSERT_NEAR(state.leader_heading_rate, turn.omega, 2e-3);
   // Now 0.4 s later, with the last estimate held: the follower sits on the
   // true desired point, so the error left is the extrapolation's.
-  const double t0 = 2.0, now = 2.4;
+  const double t0 = 4.0, now = 4.4;
   FormationInput in;
   in.now = FromSeconds(now);
   in.leader = EstimateAt(turn, t0);

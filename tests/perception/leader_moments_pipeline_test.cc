@@ -166,6 +166,25 @@ TEST(LeaderMomentsTest, RangeFollowsTheTableScale) {
   EXPECT_LT(p->last_pose().distance, o.max_pose_distance);
 }
 
+TEST(LeaderMomentsTest, ABlobNoEntryMatchesGivesABearingOnlyWithoutRangeFromWidth) {
+  LeaderMomentsOptions o = Options();
+  const auto table = HexaTable(o);
+  // No identification: the T-shaped blob is tracked, and matches no pose.
+  auto by_width = CreateLeaderMomentsPipeline(o, {nullptr, table}).value();
+  const Flight wide = Fly(*by_width, 10, {1, 0}, 1.0, kRange0, Shape::kTee);
+  ASSERT_TRUE(wide.tracking);
+  EXPECT_FALSE(by_width->last_pose().valid);
+  EXPECT_EQ(wide.last.state, TrackState::kTracked);  // the width gave a range
+  o.range_from_width = false;
+  auto bearing = CreateLeaderMomentsPipeline(o, {nullptr, table}).value();
+  const Flight narrow = Fly(*bearing, 10, {1, 0}, 1.0, kRange0, Shape::kTee);
+  ASSERT_TRUE(narrow.tracking);
+  ASSERT_FALSE(bearing->last_detections().empty());
+  EXPECT_EQ(bearing->last_detections().front().box.width, 0.0);
+  // A bearing alone never starts a filter track.
+  EXPECT_EQ(narrow.last.state, TrackState::kLost);
+}
+
 TEST(LeaderMomentsTest, IdentificationRejectsAnotherShape) {
   LeaderMomentsOptions o = Options();
   const auto table = HexaTable(o);

@@ -2,13 +2,15 @@
 // estimated leader's heading frame, from estimates alone (no ground truth).
 //
 //   p_leader = p_est + int_0^age Rz(w tau) v_est dtau,  v_leader = Rz(w age) v_est,
-//   psi = psi_est + omega * age,  w = heading_rate_ff * omega
+//   psi = psi_f + omega * age,  w = heading_rate_ff * omega
 //              (the estimate brought from its stamp to `now` along the arc the
 //              turning leader flies, age <= max_extrapolation_s)
 //   p_des = p_leader + Rz(psi) * offset
 //   v_des = v_leader + heading_rate_ff * omega * z x (Rz(psi) * offset)
-//              (velocity of the desired point; omega is the leader's heading
-//              rate, differenced from successive estimates and low-passed)
+//              (velocity of the desired point; psi_f and omega, the leader's
+//              heading and heading rate, from a critically damped alpha-beta
+//              tracker of the estimates' headings with time constant
+//              heading_rate_tau_s; psi_f turns at most max_heading_rate)
 //   v_cmd = kff * v_des + kp * e + ki * ∫e + kd * de/dt,  e = p_des - p_follower
 //   de/dt = v_des - v_follower (from filtered estimates and the ego velocity,
 //           never a difference of the noisy position estimate)
@@ -62,10 +64,13 @@ enum class FormationMode { kFollowing, kCoasting, kLostHold, kLostHover };
 const char* FormationModeName(FormationMode m);
 
 // Where the follower points its nose: at the leader, which keeps it in a
-// fixed forward camera; or along the leader's estimated heading, flying the
-// formation's heading, when a gimbal keeps the camera on the leader (a
-// follower that faces its leader flies crabbed beside a lateral offset, and
-// whoever follows it sees it turned).
+// fixed forward camera; or along the leader's heading psi (filtered, as
+// the offset's frame), flying the formation's heading, when a gimbal keeps
+// the camera on the leader (a follower that faces its leader flies crabbed
+// beside a lateral offset, and whoever follows it sees it turned). The
+// follower's own course is no better: in a turn a follower behind its
+// leader first swings against the turn, and a nose along that course swung 30 to
+// 60 degrees each way and lost the leader (leader_radio_vision).
 enum class YawMode { kFaceLeader, kLeaderHeading };
 
 struct FormationInput {
@@ -91,8 +96,9 @@ struct FormationState {
   Tick lost_since = -1;  // first tick the track was seen lost; -1 when not lost
   VelocityCommand last;  // last following/coasting command (held when lost)
   bool has_last = false;
+  double leader_heading = 0;       // filtered, rad: the offset's frame
   double leader_heading_rate = 0;  // filtered, rad/s
-  double prev_leader_heading = 0;
+  bool leader_heading_known = false;  // false: the next estimate starts the filter
   Tick prev_leader_stamp = -1;  // stamp of the last estimate seen; -1 none
 };
 

@@ -1,10 +1,11 @@
-// Pan/tilt camera gimbal steered towards where the formation topology puts
-// the follower's leader: the leader is expected at the follower's position
-// minus its prescribed offset turned into the leader's heading frame, and
-// the camera is turned so that its optical axis points there, at a limited
-// rate and within limited angles, as the topology assignment of Mandava,
-// Regentova and Selvaraj ("Real-time on-board object tracking for
-// cooperative flight control") points each follower's camera at its leader.
+// Pan/tilt camera gimbal steered towards the follower's leader: the held
+// estimate of it, or without one where the formation topology puts it (the
+// follower's position minus its prescribed offset turned into the leader's
+// heading frame, GimbalTarget); the camera is turned so that its optical
+// axis points there, at a limited rate and within limited angles, as the
+// topology assignment of Mandava, Regentova and Selvaraj ("Real-time
+// on-board object tracking for cooperative flight control") points each
+// follower's camera at its leader.
 //
 // The gimbal adds to the camera's fixed mount (sim::CameraMount): mount
 // angles (roll, pitch + tilt, yaw + pan), so pan turns about the body z axis
@@ -19,6 +20,7 @@
 
 #include "uavtb/core/status.h"
 #include "uavtb/core/types.h"
+#include "uavtb/perception/messages.h"
 
 namespace uavtb::control {
 
@@ -41,6 +43,22 @@ struct GimbalState {
 // offset (offset in the leader's heading frame: x ahead, y left, z up).
 Vec3 ExpectedLeaderPosition(const Vec3& offset_leader_frame, const Vec3& p_follower_world,
                             double leader_heading_rad);
+
+// The point the camera is turned to and the pipeline's prior: while the
+// follower holds an estimate of its leader (tracked or coasting), the
+// estimated leader brought to `now` along its estimated velocity (at most
+// max_extrapolation_s ahead); without one, the topology's point
+// (ExpectedLeaderPosition with `fallback_heading_rad`, the follower's own
+// yaw). The topology's point is where the leader is only while the
+// follower is in formation and knows the leader's heading: a chained
+// follower whose own leader is still settling (2 to 3 s after a start from
+// the hover, the course of a follower of the lead vehicle swings by up to
+// 50 degrees), or a heading estimate of a slow leader that is tens of
+// degrees off, would put it 10 to 20 m from the leader and turn the camera
+// off a leader the pipeline is tracking (six_vehicle_topology, seed 1).
+Vec3 GimbalTarget(const Vec3& offset_leader_frame, const VehicleState& ego,
+                  const perception::LeaderEstimate* leader, Tick now, double fallback_heading_rad,
+                  double max_extrapolation_s = 0.5);
 
 struct GimbalInput {
   VehicleState ego;                 // the follower's own state

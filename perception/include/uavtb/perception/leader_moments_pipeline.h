@@ -105,6 +105,15 @@ struct LeaderMomentsOptions {
   // structure or merged with it at 0.18 and beyond.
   double max_identify_distance = 0.17;
   double max_pose_distance = 0.09;
+  // Without a pose match within max_pose_distance: true, the range from the
+  // blob's width and tracker.leader_span_m; false, the blob gives its
+  // bearing alone (the filter keeps its range). A silhouette no entry
+  // matches is one the table does not know, and its width can be as wrong
+  // as its area: a leader seen nearly edge-on from 3 m below, whose rotors
+  // are a few thin lines (on six_vehicle_topology the width gave 22 m for
+  // 20.5 m), or one merged with a vehicle behind it in the view (a range
+  // 30 % short while the merge lasts).
+  bool range_from_width = true;
   int identify_every_n_frames = 5;
   int leader_object = 0;
   // Mean shift tracking between frames (off: the window follows the last
