@@ -5,17 +5,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "exit_code.h"
 #include "uavtb/scenarios/datagen.h"
 
 namespace uavtb::app {
-namespace {
-
-int ExitFor(const Status& st) {
-  std::cerr << "uavtb: " << st.message() << "\n";
-  return st.internal() ? 3 : 2;
-}
-
-}  // namespace
 
 DatagenCli::DatagenCli(CLI::App& app) {
   datagen_ = app.add_subcommand(

@@ -5,17 +5,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "exit_code.h"
 #include "uavtb/sim/airframes.h"
 
 namespace uavtb::app {
-namespace {
-
-int ExitFor(const Status& st) {
-  std::cerr << "uavtb: " << st.message() << "\n";
-  return st.internal() ? 3 : 2;
-}
-
-}  // namespace
 
 LeaderCli::LeaderCli(CLI::App& app) {
   db_ = app.add_subcommand(
