@@ -14,18 +14,16 @@
 #include <set>
 #include <sstream>
 
+#include "file_tree.h"
+
 namespace uavtb::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
+using testing::Tree;
 
 void WriteFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -37,13 +35,6 @@ std::string FirstFields(const std::string& line, int n) {
 }
 
 // Every regular file under dir, relative path -> contents.
-std::map<std::string, std::string> Tree(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).generic_string()] = ReadFile(e.path());
-  }
-  return out;
-}
 
 void ExpectSameTree(const fs::path& a, const fs::path& b) {
   const auto ta = Tree(a), tb = Tree(b);

@@ -27,28 +27,18 @@
 #include "uavtb/render/inject/noise.h"
 #include "uavtb/sim/world.h"
 
+#include "file_tree.h"
+
 namespace uavtb::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
+using testing::Tree;
 
 Json ReadJson(const fs::path& p) { return Json::parse(ReadFile(p)); }
-
-std::map<std::string, std::string> Tree(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).generic_string()] = ReadFile(e.path());
-  }
-  return out;
-}
 
 LeaderDbOptions SmallOptions(const fs::path& out) {
   LeaderDbOptions o;
