@@ -37,6 +37,7 @@ target_link_libraries(uavtb_perception PUBLIC uavtb_render opencv_core opencv_im
 add_library(uavtb_dm642 STATIC
   src/dm642/bgsub.c
   src/dm642/components.c
+  src/dm642/coverage.c
   src/dm642/filters.c
   src/dm642/mean_shift.c
   src/dm642/moments.c
@@ -52,5 +53,10 @@ endif()
 # The host side of the kernels: tables built in floating point from the
 # float references (on the board, constants computed offline).
 # The DM642 timing model (dm642/timing_model.h) is host code too.
-add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc src/dm642/timing_model.cc)
-target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 uavtb_core PRIVATE uavtb_perception uavtb_warnings)
+# The leader pipeline's DM642 kernels (dm642/leader_kernels.h) adapt OpenCV
+# images to the kernels: host code on top of uavtb_perception.
+add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc src/dm642/timing_model.cc
+                                    src/dm642/leader_kernels.cc)
+target_include_directories(uavtb_dm642_host PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 uavtb_core uavtb_perception
+                                       PRIVATE opencv_imgproc uavtb_warnings)

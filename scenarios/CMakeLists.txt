@@ -34,6 +34,7 @@ add_library(uavtb_scenarios
   src/yaml_reader.cc
   src/builder.cc
   src/builder_leader_table.cc
+  src/dm642_latency.cc
   src/scheduler.cc
   src/runner.cc
   src/runner_link.cc
@@ -54,5 +55,5 @@ target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOU
                                            UAVTB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(uavtb_scenarios
   PUBLIC uavtb_control uavtb_render uavtb_sim
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT PkgConfig::PNG opencv_imgproc opencv_imgcodecs opencv_videoio
+  PRIVATE uavtb_dm642_host yaml-cpp nlohmann_json::nlohmann_json PkgConfig::NLOPT PkgConfig::PNG opencv_imgproc opencv_imgcodecs opencv_videoio
           uavtb_warnings)

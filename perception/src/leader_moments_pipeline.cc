@@ -15,17 +15,33 @@ namespace uavtb::perception {
 namespace internal {
 namespace {
 
-std::unique_ptr<BackgroundSubtractor> MakeSubtractor(const LeaderMomentsOptions& o) {
-  switch (o.bgsub) {
-    case BgsubMethod::kFrameDifference:
-      return CreateFrameDifference(o.frame_difference);
-    case BgsubMethod::kMixtureOfGaussians:
-      return CreateMixtureOfGaussians(o.mixture);
-    case BgsubMethod::kApproxMedian:
-      break;
+// perception/'s kernels and OpenCV's.
+class FloatKernels final : public LeaderKernels {
+ public:
+  const char* name() const override { return "float"; }
+  std::unique_ptr<BackgroundSubtractor> Subtractor(const LeaderMomentsOptions& o) const override {
+    switch (o.bgsub) {
+      case BgsubMethod::kFrameDifference:
+        return CreateFrameDifference(o.frame_difference);
+      case BgsubMethod::kMixtureOfGaussians:
+        return CreateMixtureOfGaussians(o.mixture);
+      case BgsubMethod::kApproxMedian:
+        break;
+    }
+    return CreateApproxMedian(o.approx_median);
   }
-  return CreateApproxMedian(o.approx_median);
-}
+  std::vector<LeaderSilhouette> Blobs(const cv::Mat& window_grey, const cv::Mat& window_background,
+                                      cv::Point origin, const LeaderBlobOptions& o) const override {
+    return ExtractBlobs(window_grey, window_background, origin, o);
+  }
+  std::vector<std::pair<int, cv::Rect>> Components(const cv::Mat& mask) const override {
+    return ComponentBoxes(mask);
+  }
+  StatusOr<std::unique_ptr<MeanShiftTracker>> MeanShift(
+      const MeanShiftTrackerOptions& o) const override {
+    return CreateMeanShiftTracker(o);
+  }
+};
 
 }  // namespace
 
@@ -62,18 +78,21 @@ int MedianWidth(double span_px) {
 MomentsPipeline::MomentsPipeline(const LeaderMomentsOptions& o, const LeaderMomentsResources& r)
     : opt_(o),
       res_(r),
+      kernels_(r.kernels ? r.kernels : FloatLeaderKernels()),
       blob_opt_{o.threshold, o.close_kernel_px, o.min_area_px, o.merge_gap_px},
       stabilizer_(CreateStabilizer(o.stabilizer)),
-      subtractor_(MakeSubtractor(o)),
+      subtractor_(kernels_->Subtractor(o)),
       tracker_(o.tracker) {
-  if (o.use_mean_shift) mean_shift_ = std::move(CreateMeanShiftTracker(o.mean_shift)).value();
+  if (o.use_mean_shift) mean_shift_ = std::move(kernels_->MeanShift(o.mean_shift)).value();
 }
 
 LeaderEstimate MomentsPipeline::Process(const render::Frame& frame, const VehicleState& ego) {
   StageClock clock(stage_ms_);
   detections_.clear();
   pose_ = {};
+  work_ = {};
   const cv::Mat& image = frame.image;
+  work_.frame = image.size();
   if (frame.valid && (image.type() == CV_8UC3 || image.type() == CV_8UC1)) {
     cv::Mat grey = image;
     if (image.type() == CV_8UC3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
@@ -84,7 +103,10 @@ LeaderEstimate MomentsPipeline::Process(const render::Frame& frame, const Vehicl
     const bool was_tracking = tracking_;
     const std::optional<Blob> blob =
         was_tracking ? Track(frame, grey, H, clock) : Search(frame, grey, H, ego, clock);
-    if (blob) Measure(*blob, frame.camera_model, clock);
+    if (blob) {
+      Measure(*blob, frame.camera_model, clock);
+      NoteWork(*blob);
+    }
     if (blob && was_tracking) {
       Keep(*blob);
       if (mean_shift_active_ && BoxChanged(*blob)) StartMeanShift(frame.image, *blob);
@@ -113,6 +135,8 @@ std::optional<Blob> MomentsPipeline::Track(const render::Frame& frame, const cv:
                                opt_.window_pad_px, grey.size());
   if (mean_shift_active_) {
     const MeanShiftResult r = mean_shift_->Update(frame.image);
+    work_.mean_shift_box = r.box;
+    work_.mean_shift_iterations = r.iterations;
     clock.Lap(LeaderStage::kTrack);
     if (r.redetect_needed()) {
       subtractor_->Apply(grey, H);  // keep the model registered to this frame
@@ -134,7 +158,8 @@ std::optional<Blob> MomentsPipeline::Track(const render::Frame& frame, const cv:
       H != nullptr ? WarpWindow(subtractor_->BackgroundImage(), H, window)
                    : RowMedianPatch(grey, window, MedianWidth(last_size_.width));
   clock.Lap(LeaderStage::kBgsub);
-  std::vector<Blob> blobs = ExtractBlobs(grey(window), window_background, window.tl(), blob_opt_);
+  std::vector<Blob> blobs =
+      kernels_->Blobs(grey(window), window_background, window.tl(), blob_opt_);
   std::optional<Blob> blob = Nearest(blobs, centre);
   if (blob && !LooksLikeLast(*blob)) blob.reset();
   clock.Lap(LeaderStage::kBlob);
@@ -208,6 +233,17 @@ void MomentsPipeline::Measure(const Blob& blob, const render::CameraModel& camer
   missed_ = 0;
 }
 
+void MomentsPipeline::NoteWork(const Blob& blob) {
+  work_.blob = true;
+  work_.blob_box = blob.box;
+  work_.blob_pixels = cv::countNonZero(blob.mask);
+  work_.blob_runs = 0;
+  for (int y = 0; y < blob.mask.rows; ++y) {
+    const uchar* m = blob.mask.ptr<uchar>(y);
+    for (int x = 0; x < blob.mask.cols; ++x) work_.blob_runs += m[x] && (x == 0 || !m[x - 1]);
+  }
+}
+
 void MomentsPipeline::Keep(const Blob& blob) {
   last_centroid_ = blob.centroid_px;
   last_size_ = blob.box.size();
@@ -250,9 +286,20 @@ void MomentsPipeline::Lose() {
 
 }  // namespace internal
 
+std::shared_ptr<const LeaderKernels> FloatLeaderKernels() {
+  static const auto kernels = std::make_shared<const internal::FloatKernels>();
+  return kernels;
+}
+
 StatusOr<std::unique_ptr<LeaderMomentsPipeline>> CreateLeaderMomentsPipeline(
     const LeaderMomentsOptions& options, const LeaderMomentsResources& resources) {
   if (Status s = options.Validate(); !s.ok()) return s;
+  const LeaderKernels& kernels = resources.kernels ? *resources.kernels : *FloatLeaderKernels();
+  if (!kernels.Subtractor(options)) {
+    return Status::Error(std::string("leader_moments: the ") + kernels.name() +
+                         " kernels have no background subtraction '" +
+                         BgsubMethodName(options.bgsub) + "'");
+  }
   if (resources.pose_table && !(resources.pose_table->options().reference_range_m > 0)) {
     return Status::Error("leader_moments: the pose table has no reference range (range from "
                          "scale needs the range its masks were rendered at)");

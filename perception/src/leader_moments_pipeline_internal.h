@@ -37,21 +37,13 @@ cv::Mat RowMedianPatch(const cv::Mat& grey, const cv::Rect& window, int width);
 cv::Mat WarpWindow(const cv::Mat& background_prev, const cv::Matx33d* H_curr_prev,
                    const cv::Rect& window);
 
-struct BlobOptions {
-  int threshold = 25;
-  int close_kernel_px = 3;
-  int min_area_px = 12;
-  int merge_gap_px = 4;
-};
+using BlobOptions = LeaderBlobOptions;
+// The silhouette of one blob, in frame pixels: `box` its tight box, `mask`
+// over it 255 where the coverage is >= 1/2, `area_px` and `centroid_px`
+// coverage-weighted.
+using Blob = LeaderSilhouette;
 
-// The silhouette of one blob, in frame pixels.
-struct Blob {
-  cv::Rect box;        // tight box of `mask`, frame pixels
-  cv::Mat mask;        // CV_8UC1 over `box`, 255 where the coverage is >= 1/2
-  double area_px = 0;  // coverage-weighted area
-  Vec2 centroid_px = Vec2::Zero();  // coverage-weighted centroid
-};
-
+// The float kernels' blob extraction (LeaderKernels::Blobs):
 // Blobs of |window_grey - window_background| > threshold: closing, 8-connected
 // components, each component with the others within merge_gap_px of its box
 // merged into it, largest first; none below min_area_px. Components that
@@ -64,6 +56,9 @@ struct Blob {
 // anti-aliased rim. `origin` is the window's top-left pixel in the frame.
 std::vector<Blob> ExtractBlobs(const cv::Mat& window_grey, const cv::Mat& window_background,
                                cv::Point origin, const BlobOptions& options);
+
+// The float kernels' components (LeaderKernels::Components).
+std::vector<std::pair<int, cv::Rect>> ComponentBoxes(const cv::Mat& mask);
 
 // Replaces, in `frame`, the pixels of `blob` (its mask dilated by grow_px)
 // that lie in `window` by `window_background` (which covers `window`): the
@@ -108,6 +103,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
     return stage_ms_;
   }
   bool tracking() const override { return tracking_; }
+  const LeaderWork& last_work() const override { return work_; }
 
  private:
   // Tracking.
@@ -116,6 +112,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   bool LooksLikeLast(const Blob& blob) const;
   void Measure(const Blob& blob, const render::CameraModel& camera, StageClock& clock);
   void Keep(const Blob& blob);
+  void NoteWork(const Blob& blob);
   bool BoxChanged(const Blob& blob) const;
   void StartMeanShift(const cv::Mat& image, const Blob& blob);
   void Miss();
@@ -137,6 +134,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
 
   LeaderMomentsOptions opt_;
   LeaderMomentsResources res_;
+  std::shared_ptr<const LeaderKernels> kernels_;
   BlobOptions blob_opt_;
   std::unique_ptr<Stabilizer> stabilizer_;
   std::unique_ptr<BackgroundSubtractor> subtractor_;
@@ -153,6 +151,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   int since_identify_ = 0;
   Detections detections_;
   LeaderRelativePose pose_;
+  LeaderWork work_;
   std::array<double, kLeaderStageCount> stage_ms_{};
 };
 

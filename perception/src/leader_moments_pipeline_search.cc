@@ -28,7 +28,7 @@ std::optional<Blob> MomentsPipeline::Search(const render::Frame& frame, const cv
   std::vector<Candidate> candidates;
   if (expected_uv && !area.empty()) {
     const cv::Mat background = RowMedianPatch(grey, area, MedianWidth(*span_px));
-    for (const Blob& b : ExtractBlobs(grey(area), background, area.tl(), blob_opt_)) {
+    for (const Blob& b : kernels_->Blobs(grey(area), background, area.tl(), blob_opt_)) {
       AddCandidate(grey, b.box, span_px, candidates);
     }
   }
@@ -68,7 +68,8 @@ void MomentsPipeline::AddCandidate(const cv::Mat& grey, const cv::Rect& box,
   if (c.window.empty()) return;
   c.background = RowMedianPatch(
       grey, c.window, MedianWidth(span_px.value_or(std::max(box.width, box.height))));
-  std::vector<Blob> blobs = ExtractBlobs(grey(c.window), c.background, c.window.tl(), blob_opt_);
+  std::vector<Blob> blobs =
+      kernels_->Blobs(grey(c.window), c.background, c.window.tl(), blob_opt_);
   std::optional<Blob> blob = Nearest(blobs, Centre(cv::Rect2d(box)));
   if (!blob) return;
   for (const Candidate& other : out) {
@@ -110,16 +111,10 @@ bool MomentsPipeline::IsLeader(const Blob& blob) const {
 // are a fraction of it, so components down to a quarter of min_area_px
 // count.
 std::vector<cv::Rect> MomentsPipeline::MotionBoxes(const cv::Mat& mask, cv::Point origin) const {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   std::vector<std::pair<int, cv::Rect>> found;
-  for (int c = 1; c < n; ++c) {
-    const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+  for (const auto& [area, box] : kernels_->Components(mask)) {
     if (area * 4 < opt_.min_area_px) continue;
-    found.push_back({area, cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT) + origin.x,
-                                    stats.at<int>(c, cv::CC_STAT_TOP) + origin.y,
-                                    stats.at<int>(c, cv::CC_STAT_WIDTH),
-                                    stats.at<int>(c, cv::CC_STAT_HEIGHT))});
+    found.push_back({area, box + origin});
   }
   std::stable_sort(found.begin(), found.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });

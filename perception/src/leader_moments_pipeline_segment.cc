@@ -163,6 +163,19 @@ std::vector<Blob> ExtractBlobs(const cv::Mat& window_grey, const cv::Mat& window
   return blobs;
 }
 
+std::vector<std::pair<int, cv::Rect>> ComponentBoxes(const cv::Mat& mask) {
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<std::pair<int, cv::Rect>> out;
+  for (int c = 1; c < n; ++c) {
+    out.push_back({stats.at<int>(c, cv::CC_STAT_AREA),
+                   cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
+                            stats.at<int>(c, cv::CC_STAT_WIDTH),
+                            stats.at<int>(c, cv::CC_STAT_HEIGHT))});
+  }
+  return out;
+}
+
 void PaintFootprint(cv::Mat& frame, const cv::Mat& window_background, const cv::Rect& window,
                     const Blob& blob, int grow_px) {
   const cv::Rect grown =
@@ -181,16 +194,18 @@ void PaintFootprint(cv::Mat& frame, const cv::Mat& window_background, const cv::
 namespace uavtb::perception {
 
 std::optional<LeaderSilhouette> CutLeaderSilhouette(const cv::Mat& grey, const cv::Mat& background,
-                                                    const LeaderMomentsOptions& o) {
+                                                    const LeaderMomentsOptions& o,
+                                                    const LeaderKernels* kernels) {
   if (grey.empty() || grey.type() != CV_8UC1 || background.size() != grey.size() ||
       background.type() != CV_8UC1) {
     return std::nullopt;
   }
   const internal::BlobOptions blob{o.threshold, o.close_kernel_px, o.min_area_px, o.merge_gap_px};
-  std::vector<internal::Blob> blobs = internal::ExtractBlobs(grey, background, {0, 0}, blob);
+  std::vector<LeaderSilhouette> blobs =
+      kernels != nullptr ? kernels->Blobs(grey, background, {0, 0}, blob)
+                         : internal::ExtractBlobs(grey, background, {0, 0}, blob);
   if (blobs.empty()) return std::nullopt;
-  internal::Blob& b = blobs.front();  // the largest
-  return LeaderSilhouette{b.box, std::move(b.mask), b.area_px, b.centroid_px};
+  return std::move(blobs.front());  // the largest
 }
 
 }  // namespace uavtb::perception

@@ -106,6 +106,12 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
       cam.pipeline = std::move(pipeline).value();
       cam.moments = dynamic_cast<perception::LeaderMomentsPipeline*>(cam.pipeline.get());
       cam.latency = RoundLatency(c.perception->latency_ms, step);
+      if (c.perception->pipeline == "leader_moments" &&
+          c.perception->leader_moments.latency == "dm642_model") {
+        auto model = MakeDm642Latency(c.perception->leader_moments);
+        if (!model.ok()) return model.status();
+        cam.dm642 = std::move(model).value();
+      }
       cam.target_label_id = LabelIdOf(w, c.perception->target);
     }
     run->cameras.push_back(std::move(cam));

@@ -18,6 +18,7 @@
 #include "uavtb/render/inject/subframes.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/scenarios/scenario.h"
+#include "dm642_latency.h"
 #include "uavtb/scenarios/scheduler.h"
 #include "uavtb/sim/autopilot.h"
 #include "uavtb/sim/world.h"
@@ -42,6 +43,13 @@ struct CameraStage {
   int target_label_id = 0;  // labels/metrics only
   DelayLine<perception::LeaderEstimate> estimates;
   Tick last_available = 0;  // frames reach perception in order, whatever their delay
+  // latency: dm642_model: each frame's latency is the DM642 timing model's
+  // time for it (replacing `latency`), and a frame that reaches the board
+  // while it is still busy with an earlier one is dropped unprocessed.
+  std::optional<Dm642Latency> dm642;
+  Tick busy_until = 0;
+  long frames_busy = 0;             // frames dropped because the board was busy
+  std::vector<double> modelled_ms;  // per processed frame
   // Statistics.
   long frames = 0, frames_dropped = 0, frames_with_detection = 0, frames_target_visible = 0;
 };

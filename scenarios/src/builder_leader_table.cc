@@ -18,6 +18,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "builder.h"
+#include "uavtb/perception/dm642/leader_kernels.h"
+#include "uavtb/perception/dm642/zernike.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/scenarios/loader.h"
 
@@ -157,7 +159,9 @@ StatusOr<std::shared_ptr<const perception::PoseTable>> BuiltTable(
   const sim::AirframeSkin skin = TargetSkin(s, c.perception->target);
   const Vec3 offset = TableOffset(s, c);
   const std::string key = ViewsKey(s, c, offset);
-  const std::string table_key = key + "|" + std::to_string(static_cast<int>(kind));
+  const bool dm642 = cfg.arithmetic == "dm642";
+  const std::string table_key =
+      key + "|" + std::to_string(static_cast<int>(kind)) + (dm642 ? "|dm642" : "");
   if (auto it = cache.tables.find(table_key); it != cache.tables.end()) return it->second;
   auto views_it = cache.views.find(key);
   if (views_it == cache.views.end()) {
@@ -170,6 +174,9 @@ StatusOr<std::shared_ptr<const perception::PoseTable>> BuiltTable(
   }
   perception::PoseTableOptions options;
   options.signature.kind = kind;
+  // The dm642 kernels' Zernike layout: the disk resampled to 64 x 64 cells
+  // (dm642/zernike.h), so that the entries and the kernel's vectors agree.
+  if (dm642) options.signature.vector.zernike.grid_size = DM642_ZERNIKE_GRID;
   options.reference_range_m = offset.norm();
   auto table = perception::CreatePoseTable(options);
   if (!table.ok()) return table.status();
@@ -191,6 +198,7 @@ StatusOr<perception::LeaderMomentsResources> Resources(const Scenario& s, const 
                                                        LeaderTables& cache) {
   const LeaderMomentsConfig& cfg = c.perception->leader_moments;
   perception::LeaderMomentsResources r;
+  if (cfg.arithmetic == "dm642") r.kernels = perception::Dm642LeaderKernels();
   if (!cfg.needs_table()) return r;
   std::shared_ptr<const perception::PoseTable> file_table;
   if (!cfg.db_file.empty()) {
@@ -208,6 +216,14 @@ StatusOr<perception::LeaderMomentsResources> Resources(const Scenario& s, const 
     auto table = BuiltTable(s, c, KindOf(choice), cache);
     if (!table.ok()) return table.status();
     *out = table.value();
+  }
+  if (cfg.arithmetic == "dm642") {
+    for (auto* table : {&r.identify_table, &r.pose_table}) {
+      if (!*table) continue;
+      auto fixed = perception::CreateDm642PoseTable(*table);
+      if (!fixed.ok()) return fixed.status();
+      *table = std::move(fixed).value();
+    }
   }
   return r;
 }

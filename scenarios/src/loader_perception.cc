@@ -3,6 +3,7 @@
 #include <string>
 
 #include "option_fields.h"
+#include "uavtb/perception/dm642/leader_kernels.h"
 #include "uavtb/perception/pose/pose_table.h"
 
 namespace uavtb::scenarios {
@@ -59,6 +60,13 @@ constexpr Field<MixtureOfGaussiansOptions> kMogFields[] = {
     {"var_max", &MixtureOfGaussiansOptions::var_max, kPositive},
     {"complexity_reduction", &MixtureOfGaussiansOptions::complexity_reduction, kNonNegative},
     {"open_kernel_px", &MixtureOfGaussiansOptions::open_kernel_px, Closed(0, 15)},
+};
+
+using Dm642Model = LeaderMomentsConfig::Dm642Model;
+constexpr Field<Dm642Model> kDm642ModelFields[] = {
+    {"cpu_clock_mhz", &Dm642Model::cpu_clock_mhz, kPositive},
+    {"emif_efficiency", &Dm642Model::emif_efficiency, kPositive},
+    {"extra_ms", &Dm642Model::extra_ms, kNonNegative},
 };
 
 using perception::LeaderMomentsOptions;
@@ -189,11 +197,74 @@ void ReadDb(const Map& m, const fs::path& base_dir, LeaderMomentsConfig& out) {
 
 }  // namespace
 
+namespace {
+
+// `arithmetic`, `latency` and `dm642_model`, and what the dm642 kernels can
+// run: approximated median or frame differencing, Zernike identification
+// and pose, a power-of-two histogram for mean shift, a Zernike table file of
+// the kernel's layout.
+void ReadArithmetic(const Map& m, LeaderMomentsConfig& out) {
+  m.ReadChoice("arithmetic", out.arithmetic, {"float", "dm642"}, "arithmetic");
+  m.ReadChoice("latency", out.latency, {"fixed", "dm642_model"}, "latency model");
+  if (m.Has("dm642_model")) {
+    ReadFields(m, "dm642_model", kDm642ModelFields, out.dm642_model);
+    if (out.dm642_model.emif_efficiency > 1 && !m.self().failed()) {
+      m.Get("dm642_model")->Fail("dm642_model.emif_efficiency must be in (0, 1]");
+    }
+    if (out.latency != "dm642_model" && !m.self().failed()) {
+      m.Get("dm642_model")->Fail("dm642_model is used by latency: dm642_model");
+    }
+  }
+  if (m.self().failed()) return;
+  if (out.latency == "dm642_model") {
+    if (out.arithmetic != "dm642") {
+      m.Get("latency")->Fail("latency dm642_model models the dm642 kernels: set arithmetic: dm642");
+      return;
+    }
+    if (m.Has("latency_ms")) {
+      m.Get("latency_ms")->Fail("latency_ms and latency: dm642_model exclude each other (the "
+                                "model gives the latency)");
+      return;
+    }
+  }
+  if (out.arithmetic != "dm642") return;
+  const auto fail = [&](std::string_view key, const std::string& what) {
+    (m.Has(key) ? *m.Get(key) : *m.Get("arithmetic")).Fail(what);
+  };
+  if (out.options.bgsub == perception::BgsubMethod::kMixtureOfGaussians) {
+    return fail("bgsub", "arithmetic dm642 has no mixture of Gaussians (frame_difference or "
+                         "approx_median)");
+  }
+  if (out.identify != "none" && out.identify != "zernike") {
+    return fail("identify", "arithmetic dm642 identifies by Zernike moments only (zernike or none)");
+  }
+  if (out.pose != "none" && out.pose != "zernike_lut") {
+    return fail("pose", "arithmetic dm642 looks poses up by Zernike moments only (zernike_lut or "
+                        "none)");
+  }
+  if (out.options.use_mean_shift) {
+    if (auto ms = perception::CreateDm642MeanShiftTracker(out.options.mean_shift); !ms.ok()) {
+      return fail("mean_shift", ms.status().message());
+    }
+  }
+  if (!out.db_file.empty()) {
+    auto table = perception::LoadPoseTable(out.db_file);
+    if (!table.ok()) return;  // ReadDb reported it
+    std::shared_ptr<const perception::PoseTable> shared = std::move(table).value();
+    if (auto fixed = perception::CreateDm642PoseTable(shared); !fixed.ok()) {
+      return fail("db", fixed.status().message());
+    }
+  }
+}
+
+}  // namespace
+
 const Keys& LeaderMomentsKeys() {
   static const Keys kKeys = {"bgsub",      "identify",   "track",         "pose",
                              "db",         "db_range_m", "db_fx_px",      "stabilizer",
                              "frame_difference", "approx_median", "mog", "segment",
-                             "identification",   "mean_shift"};
+                             "identification",   "mean_shift", "arithmetic", "latency",
+                             "dm642_model"};
   return kKeys;
 }
 
@@ -235,10 +306,12 @@ void ReadLeaderMoments(const Map& m, const fs::path& base_dir, LeaderMomentsConf
       m.Get("db")->Fail("db is used by identify and pose; both are none");
     }
     out.db_grid = 0;
+    ReadArithmetic(m, out);
     return;
   }
   ReadDb(m, base_dir, out);
   if (out.db_grid == 0 && out.db_file.empty()) out.db_grid = 2;
+  ReadArithmetic(m, out);
 }
 
 void ReadLeaderLink(const Map& m, ControllerConfig& out) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "report.h"
 
 #include <nlohmann/json.hpp>
@@ -44,7 +45,28 @@ std::string ReportJson(const Scenario& s, const RunState& run, const RunResult& 
     cj["frames_dropped"] = c.frames_dropped;
     if (c.pipeline) {
       cj["pipeline"] = c.config->perception->pipeline;
-      cj["perception_latency_ms"] = static_cast<double>(c.latency) / 1e3;
+      if (c.dm642) {
+        // latency: dm642_model: the model's time per processed frame, the
+        // rate the board keeps up with, and the frames it dropped.
+        std::vector<double> ms = c.modelled_ms;
+        std::sort(ms.begin(), ms.end());
+        const double median = ms.empty() ? 0.0 : ms[ms.size() / 2];
+        const double duration = run.scheduler->period(c.schedule_id) * 1e-6 * c.frames;
+        cj["perception_latency_model"] = "dm642_model";
+        cj["perception_latency_ms"] = median;
+        cj["dm642_model_ms"] = {{"median", median},
+                                {"min", ms.empty() ? 0.0 : ms.front()},
+                                {"max", ms.empty() ? 0.0 : ms.back()}};
+        cj["dm642_model_capacity_fps"] = median > 0 ? 1e3 / median : 0.0;
+        cj["frames_dropped_busy"] = c.frames_busy;
+        cj["frames_processed"] = static_cast<long>(ms.size());
+        cj["processed_fps"] = duration > 0 ? static_cast<double>(ms.size()) / duration : 0.0;
+      } else {
+        cj["perception_latency_ms"] = static_cast<double>(c.latency) / 1e3;
+      }
+      cj["arithmetic"] = c.config->perception->pipeline == "leader_moments"
+                             ? c.config->perception->leader_moments.arithmetic
+                             : "float";
       cj["frames_with_detection"] = c.frames_with_detection;
       cj["frames_target_visible"] = c.frames_target_visible;
     }

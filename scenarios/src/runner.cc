@@ -251,14 +251,25 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
       const render::ObjectLabel* target = FindLabel(truth, cam.target_label_id);
       if (target && target->in_view && !blacked_out && frame->valid) ++cam.frames_target_visible;
       LeaderEstimate estimate;
-      if (cam.pipeline) {
+      // latency: dm642_model: a frame that reaches the board while it is
+      // busy is dropped, as on the board (no estimate from it).
+      const bool board_busy = cam.dm642 && t + frame->delay < cam.busy_until;
+      if (board_busy) ++cam.frames_busy;
+      if (cam.pipeline && !board_busy) {
         {
           StageTimer::Scope scope(timer, "perception");
           estimate = cam.pipeline->Process(frame.value(), w.EgoState(cam.vehicle));
         }
         estimate.stamp = t;
+        Tick latency = cam.latency;
+        if (cam.dm642 && cam.moments) {
+          const double ms = ModelledFrameMs(*cam.dm642, cam.moments->last_work());
+          cam.modelled_ms.push_back(ms);
+          latency = std::max<Tick>(step, RoundLatency(ms, step));
+          cam.busy_until = t + frame->delay + latency;
+        }
         // In order: a frame delayed less than its predecessor waits for it.
-        estimate.available = std::max(t + frame->delay + cam.latency, cam.last_available);
+        estimate.available = std::max(t + frame->delay + latency, cam.last_available);
         cam.last_available = estimate.available;
         if (estimate.has_measurement) {
           ++cam.frames_with_detection;
@@ -390,6 +401,17 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                               [](const ExpectationResult& e) { return e.pass; });
   result.timings = timer.Summary();
+  for (const CameraStage& cam : run.cameras) {
+    if (!cam.pipeline) continue;
+    RunResult::CameraRun c{cam.full_name, cam.frames, cam.frames - cam.frames_busy,
+                           cam.frames_busy, 0};
+    if (!cam.modelled_ms.empty()) {
+      std::vector<double> ms = cam.modelled_ms;
+      std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+      c.modelled_ms_median = ms[ms.size() / 2];
+    }
+    result.cameras.push_back(c);
+  }
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.real_time_factor = s.duration_s / result.wall_s;

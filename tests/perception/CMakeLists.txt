@@ -30,6 +30,7 @@ target_include_directories(leader_moments_test PRIVATE ${UAVTB_SOURCE_DIR}/perce
 # the build (-mgeneral-regs-only); the DM642 timing model on hand-worked cases.
 uavtb_add_test(dm642_test
   SOURCES dm642_intrinsics_test.cc dm642_kernels_test.cc dm642_moments_test.cc dm642_golden_test.cc
+          dm642_leader_kernels_test.cc
           dm642_zernike_test.cc dm642_mean_shift_test.cc dm642_timing_test.cc leader_shapes.cc
   LIBS uavtb_dm642 uavtb_dm642_host uavtb_perception opencv_imgproc LABELS unit)
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")

@@ -18,6 +18,7 @@
 
 #include "uavtb/perception/dm642/bgsub.h"
 #include "uavtb/perception/dm642/components.h"
+#include "uavtb/perception/dm642/coverage.h"
 #include "uavtb/perception/dm642/filters.h"
 #include "uavtb/perception/dm642/mean_shift.h"
 #include "uavtb/perception/dm642/moments.h"
@@ -261,6 +262,58 @@ TEST(Dm642Golden, Zernike) {
   Bytes out;
   for (int32_t m : magnitudes) AppendLe(out, m, 4);
   ExpectGolden("zernike.out", out);
+}
+
+TEST(Dm642Golden, AbsDifference) {
+  const Bytes frames = Frames();
+  Bytes out(2 * kPixels);
+  for (int t = 1; t < kFrames; ++t) {
+    dm642_abs_difference(&frames[t * kPixels], &frames[(t - 1) * kPixels],
+                         &out[(t - 1) * kPixels], kPixels);
+  }
+  ExpectGolden("abs_difference.out", out);
+}
+
+// The mask's blobs weighted by |frame 1 - frame 0|: the half mask, then the
+// area, centroid and box.
+TEST(Dm642Golden, Coverage) {
+  const Bytes frames = Frames(), mask = Mask();
+  Bytes diff(kPixels), half(kPixels), scratch(3 * kPixels);
+  dm642_abs_difference(&frames[kPixels], frames.data(), diff.data(), kPixels);
+  std::array<uint32_t, 256> reciprocal;
+  dm642_reciprocal_table_q16(reciprocal.data());
+  dm642_coverage cov;
+  ASSERT_EQ(dm642_blob_coverage(diff.data(), mask.data(), kWidth, kWidth, kHeight,
+                                reciprocal.data(), half.data(), scratch.data(), &cov),
+            0);
+  Bytes out = half;
+  for (int32_t v : {cov.area_q8, cov.cx_q8, cov.cy_q8, cov.x0, cov.y0, cov.x1, cov.y1}) {
+    AppendLe(out, v, 4);
+  }
+  for (uint32_t r : reciprocal) AppendLe(out, r, 4);
+  ExpectGolden("coverage.out", out);
+}
+
+// Mean shift with the mask as the usable plane (frame 0's box model, then
+// frames 1 and 2).
+TEST(Dm642Golden, MeanShiftMasked) {
+  const Bytes frames = Frames(), usable = Mask();
+  dm642_mean_shift_model model;
+  ASSERT_EQ(dm642_mean_shift_init_masked(frames.data(), usable.data(), kWidth, kWidth, kHeight,
+                                         {4, 2, 24, 20}, 4, &model),
+            0);
+  Bytes out;
+  for (uint8_t w : model.weight) out.push_back(w);
+  AppendLe(out, model.total, 4);
+  dm642_rect window = {4, 2, 24, 20};
+  for (int t = 1; t < kFrames; ++t) {
+    int32_t rho_q15 = 0;
+    const int32_t iterations = dm642_mean_shift_track_masked(
+        &frames[t * kPixels], usable.data(), kWidth, kWidth, kHeight, &model, 10, &window,
+        &rho_q15);
+    for (int32_t v : {iterations, window.x, window.y, rho_q15}) AppendLe(out, v, 4);
+  }
+  ExpectGolden("mean_shift_masked.out", out);
 }
 
 }  // namespace

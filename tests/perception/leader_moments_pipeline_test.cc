@@ -156,7 +156,7 @@ TEST(LeaderMomentsTest, StillLeaderInAPanningViewIsHeldByEverySubtractor) {
 TEST(LeaderMomentsTest, RangeFollowsTheTableScale) {
   LeaderMomentsOptions o = Options();
   const auto table = HexaTable(o);
-  auto p = CreateLeaderMomentsPipeline(o, {table, table}).value();
+  auto p = CreateLeaderMomentsPipeline(o, {table, table, nullptr}).value();
   // At scale 0.8 the leader is 1.25 times as far as the table's 20 m.
   const Flight run = Fly(*p, 30, {1, 0}, 0.8, 25.0);
   ASSERT_TRUE(run.tracking);
@@ -170,13 +170,13 @@ TEST(LeaderMomentsTest, ABlobNoEntryMatchesGivesABearingOnlyWithoutRangeFromWidt
   LeaderMomentsOptions o = Options();
   const auto table = HexaTable(o);
   // No identification: the T-shaped blob is tracked, and matches no pose.
-  auto by_width = CreateLeaderMomentsPipeline(o, {nullptr, table}).value();
+  auto by_width = CreateLeaderMomentsPipeline(o, {nullptr, table, nullptr}).value();
   const Flight wide = Fly(*by_width, 10, {1, 0}, 1.0, kRange0, Shape::kTee);
   ASSERT_TRUE(wide.tracking);
   EXPECT_FALSE(by_width->last_pose().valid);
   EXPECT_EQ(wide.last.state, TrackState::kTracked);  // the width gave a range
   o.range_from_width = false;
-  auto bearing = CreateLeaderMomentsPipeline(o, {nullptr, table}).value();
+  auto bearing = CreateLeaderMomentsPipeline(o, {nullptr, table, nullptr}).value();
   const Flight narrow = Fly(*bearing, 10, {1, 0}, 1.0, kRange0, Shape::kTee);
   ASSERT_TRUE(narrow.tracking);
   ASSERT_FALSE(bearing->last_detections().empty());
@@ -188,11 +188,11 @@ TEST(LeaderMomentsTest, ABlobNoEntryMatchesGivesABearingOnlyWithoutRangeFromWidt
 TEST(LeaderMomentsTest, IdentificationRejectsAnotherShape) {
   LeaderMomentsOptions o = Options();
   const auto table = HexaTable(o);
-  auto p = CreateLeaderMomentsPipeline(o, {table, table}).value();
+  auto p = CreateLeaderMomentsPipeline(o, {table, table, nullptr}).value();
   const Flight other = Fly(*p, 20, {1, 0}, 1.0, kRange0, Shape::kTee);
   EXPECT_FALSE(other.tracking);
   EXPECT_EQ(other.detections, 0);
-  auto q = CreateLeaderMomentsPipeline(o, {table, table}).value();
+  auto q = CreateLeaderMomentsPipeline(o, {table, table, nullptr}).value();
   EXPECT_TRUE(Fly(*q, 5, {1, 0}, 1.0, kRange0).tracking);
 }
 
@@ -252,13 +252,13 @@ TEST(LeaderMomentsTest, BadOptionsAndTablesAreNamed) {
   EXPECT_FALSE(CreateLeaderMomentsPipeline(o, {}).ok());
 
   const auto no_range = std::shared_ptr<const PoseTable>(CreatePoseTable({}).value());
-  const auto made = CreateLeaderMomentsPipeline(Options(), {nullptr, no_range});
+  const auto made = CreateLeaderMomentsPipeline(Options(), {nullptr, no_range, nullptr});
   ASSERT_FALSE(made.ok());
   EXPECT_NE(made.status().message().find("reference range"), std::string::npos);
   o = Options();
   o.leader_object = 3;
   const auto table = HexaTable(o);
-  const auto other = CreateLeaderMomentsPipeline(o, {table, nullptr});
+  const auto other = CreateLeaderMomentsPipeline(o, {table, nullptr, nullptr});
   ASSERT_FALSE(other.ok());
   EXPECT_NE(other.status().message().find("no entry of object 3"), std::string::npos);
 }

@@ -56,5 +56,31 @@ TEST(LeaderLoopRunTest, RadioAloneLosesTheFormationCameraAndRadioKeepIt) {
   EXPECT_LE(*r.Metric("longest_lost_s"), 0.5);
 }
 
+TEST(LeaderLoopRunTest, Dm642KernelsKeepTheFloatFormationAndABusyBoardDropsFrames) {
+  // The first 20 s of leader_moments, same seed, float and fixed kernels.
+  const RunResult flt = RunToEnd(Load("leader_moments.yaml", 20));
+  const RunResult fixed = RunToEnd(Load("leader_moments_dm642.yaml", 20));
+  const double rms_float = *flt.Metric("formation_error_rms");
+  const double rms_fixed = *fixed.Metric("formation_error_rms");
+  EXPECT_NEAR(rms_fixed, rms_float, 0.1 * rms_float);
+  EXPECT_LE(*fixed.Metric("longest_lost_s"), 0.5);
+  // The paper's 67.3 ms a frame against a 15 Hz camera (66 ms): every other
+  // frame reaches a busy board and is dropped.
+  const RunResult paper = RunToEnd(Load("leader_moments_dm642_paper_rate.yaml", 10));
+  ASSERT_EQ(paper.cameras.size(), 1u);
+  const RunResult::CameraRun& cam = paper.cameras[0];
+  EXPECT_NEAR(cam.modelled_ms_median, 67.3, 0.5);
+  EXPECT_NEAR(static_cast<double>(cam.processed) / cam.frames, 0.5, 0.01);
+  EXPECT_EQ(cam.processed + cam.dropped_busy, cam.frames);
+  EXPECT_LE(*paper.Metric("longest_lost_s"), 0.5);
+  // Without the extra time the model's own frame (about 5 ms) drops nothing.
+  Scenario model_only = Load("leader_moments_dm642_paper_rate.yaml", 3);
+  model_only.cameras[0].perception->leader_moments.dm642_model.extra_ms = 0;
+  const RunResult fast = RunToEnd(model_only);
+  EXPECT_EQ(fast.cameras[0].dropped_busy, 0);
+  EXPECT_GT(fast.cameras[0].modelled_ms_median, 3.0);
+  EXPECT_LT(fast.cameras[0].modelled_ms_median, 8.0);
+}
+
 }  // namespace
 }  // namespace uavtb::scenarios

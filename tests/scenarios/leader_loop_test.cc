@@ -168,9 +168,61 @@ TEST_F(LeaderLoopLoaderTest, ATableFileMustHoldTheVectorsAsked) {
                               "' holds zernike vectors");
 }
 
+TEST_F(LeaderLoopLoaderTest, Dm642ArithmeticAndLatencyKeysLoadAndRefuseWhatTheKernelsLack) {
+  // kValid asks for mog, hu and crm_lut: the fixed kernels have none of them.
+  const std::string dm642 = With("      tracker: {leader_span_m: 2.0}\n",
+                                 "      tracker: {leader_span_m: 2.0}\n      arithmetic: dm642\n");
+  EXPECT_EQ(Error(dm642),
+            "s.yaml:17: key 'cameras[0].perception.bgsub': arithmetic dm642 has no mixture of "
+            "Gaussians (frame_difference or approx_median)");
+  std::string s = dm642;
+  s.replace(s.find("bgsub: mog"), 10, "bgsub: approx_median");
+  s.replace(s.find("      mog: {history: 200}\n"), 26, "");
+  EXPECT_EQ(Error(s), "s.yaml:18: key 'cameras[0].perception.identify': arithmetic dm642 "
+                      "identifies by Zernike moments only (zernike or none)");
+  s.replace(s.find("identify: hu"), 12, "identify: zernike");
+  EXPECT_EQ(Error(s), "s.yaml:20: key 'cameras[0].perception.pose': arithmetic dm642 looks poses "
+                      "up by Zernike moments only (zernike_lut or none)");
+  s.replace(s.find("pose: crm_lut"), 13, "pose: zernike_lut");
+  std::string ok = s;
+  ok.replace(ok.find("      arithmetic: dm642\n"), 24,
+             "      arithmetic: dm642\n      latency: dm642_model\n"
+             "      dm642_model: {cpu_clock_mhz: 500, extra_ms: 40}\n");
+  const StatusOr<Scenario> r = Load(ok);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const LeaderMomentsConfig& m = r.value().cameras[0].perception->leader_moments;
+  EXPECT_EQ(m.arithmetic, "dm642");
+  EXPECT_EQ(m.latency, "dm642_model");
+  EXPECT_DOUBLE_EQ(m.dm642_model.cpu_clock_mhz, 500);
+  EXPECT_DOUBLE_EQ(m.dm642_model.extra_ms, 40);
+  EXPECT_DOUBLE_EQ(m.dm642_model.emif_efficiency, 0.5);
+  // The model needs the fixed kernels, gives the latency itself, and its
+  // block needs the model.
+  std::string float_model = ok;
+  float_model.replace(float_model.find("arithmetic: dm642"), 17, "arithmetic: float");
+  EXPECT_EQ(Error(float_model), "s.yaml:27: key 'cameras[0].perception.latency': latency "
+                                "dm642_model models the dm642 kernels: set arithmetic: dm642");
+  std::string both = ok;
+  both.replace(both.find("      target: leader\n"), 21, "      target: leader\n      latency_ms: 20\n");
+  EXPECT_EQ(Error(both), "s.yaml:17: key 'cameras[0].perception.latency_ms': latency_ms and "
+                         "latency: dm642_model exclude each other (the model gives the latency)");
+  std::string no_model = ok;
+  no_model.replace(no_model.find("      latency: dm642_model\n"), 27, "");
+  EXPECT_EQ(Error(no_model), "s.yaml:27: key 'cameras[0].perception.dm642_model': dm642_model is "
+                             "used by latency: dm642_model");
+  std::string bins = ok;
+  bins.replace(bins.find("      arithmetic: dm642\n"), 24,
+               "      arithmetic: dm642\n      mean_shift: {bins: 12}\n");
+  bins.replace(bins.find("track: none"), 11, "track: meanshift");
+  EXPECT_EQ(Error(bins), "s.yaml:27: key 'cameras[0].perception.mean_shift': dm642 mean shift: "
+                         "bins must be a power of two in [2, 256], got 12");
+}
+
 TEST(LeaderLoopScenarioTest, ShippedScenariosLoadWithTheirTopology) {
   for (const char* f : {"leader_moments.yaml", "leader_radio_vision.yaml", "leader_radio_radio.yaml",
-                        "leader_radio_both.yaml", "six_vehicle_topology.yaml"}) {
+                        "leader_radio_both.yaml", "six_vehicle_topology.yaml",
+                        "leader_moments_dm642.yaml", "leader_moments_dm642_latency.yaml",
+                        "leader_moments_dm642_paper_rate.yaml"}) {
     const StatusOr<Scenario> s = LoadScenarioFile(kScenarios / f);
     ASSERT_TRUE(s.ok()) << s.status().message();
     EXPECT_NE(std::find(s.value().tags.begin(), s.value().tags.end(), "slow"),

@@ -46,3 +46,10 @@ void dm642_approx_median_step(const dm642_u8* DM642_RESTRICT grey,
     mask[i] = (dm642_u8)mask4;
   }
 }
+
+void dm642_abs_difference(const dm642_u8* DM642_RESTRICT grey, const dm642_u8* DM642_RESTRICT prev,
+                          dm642_u8* DM642_RESTRICT diff, int32_t n) {
+  int32_t i = 0;
+  for (; i + 4 <= n; i += 4) dm642_st4(diff + i, _subabs4(dm642_ld4(grey + i), dm642_ld4(prev + i)));
+  for (; i < n; ++i) diff[i] = (dm642_u8)_subabs4(grey[i], prev[i]);
+}

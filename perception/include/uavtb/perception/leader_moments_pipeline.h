@@ -42,6 +42,8 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "uavtb/core/status.h"
 #include "uavtb/perception/bgsub/background_subtractor.h"
@@ -132,12 +134,65 @@ struct LeaderMomentsOptions {
   Status Validate() const;
 };
 
+// A blob of the pipeline: the leader's silhouette or another object's.
+struct LeaderSilhouette {
+  cv::Rect box;
+  cv::Mat mask;  // CV_8UC1 over box, 255 on the leader
+  double area_px = 0;
+  Vec2 centroid_px = Vec2::Zero();
+};
+
+// How |I - B| > T becomes blobs (LeaderMomentsOptions' fields of the same
+// names).
+struct LeaderBlobOptions {
+  int threshold = 25;
+  int close_kernel_px = 3;
+  int min_area_px = 12;
+  int merge_gap_px = 4;
+};
+
+// The arithmetic of the pipeline's image kernels: background subtraction,
+// blob extraction (threshold, closing, components, coverage), the motion
+// mask's components and mean shift. FloatLeaderKernels() are perception/'s
+// and OpenCV's; perception/dm642/leader_kernels.h gives the DM642
+// fixed-point ones (docs/dm642.md). The tables carry their own arithmetic
+// (PoseTable::Lookup). Kernels hold no state: one object serves every
+// pipeline.
+class LeaderKernels {
+ public:
+  virtual ~LeaderKernels() = default;
+  virtual const char* name() const = 0;  // "float", "dm642"
+  // The subtractor of options.bgsub (options passed Validate(); nullptr for
+  // a method these kernels do not have).
+  virtual std::unique_ptr<BackgroundSubtractor> Subtractor(
+      const LeaderMomentsOptions& options) const = 0;
+  // Blobs of |window_grey - window_background| > threshold: closing,
+  // 8-connected components, each with the others within merge_gap_px of its
+  // box merged into it, largest first, none below min_area_px, none reaching
+  // the window's edge; the coverage-weighted area and centroid
+  // (leader_moments_pipeline_segment.cc says how). `origin`: the window's
+  // top-left pixel in the frame.
+  virtual std::vector<LeaderSilhouette> Blobs(const cv::Mat& window_grey,
+                                              const cv::Mat& window_background, cv::Point origin,
+                                              const LeaderBlobOptions& options) const = 0;
+  // Area and box of each 8-connected component of a CV_8UC1 mask (nonzero
+  // set), in the raster order of their first pixels.
+  virtual std::vector<std::pair<int, cv::Rect>> Components(const cv::Mat& mask) const = 0;
+  // The hue (colour frames) or grey (CV_8UC1) tracker of mean_shift_tracker.h.
+  // Errors: options that fail Validate() or that the kernels cannot run.
+  virtual StatusOr<std::unique_ptr<MeanShiftTracker>> MeanShift(
+      const MeanShiftTrackerOptions& options) const = 0;
+};
+std::shared_ptr<const LeaderKernels> FloatLeaderKernels();
+
 // What the pipeline uses besides its options. Tables are shared, read-only.
 struct LeaderMomentsResources {
   // Nearest-neighbour identification database; null: no identification.
   std::shared_ptr<const PoseTable> identify_table;
   // Pose look-up table (its reference_range_m must be > 0); null: no pose.
   std::shared_ptr<const PoseTable> pose_table;
+  // The image kernels; null: FloatLeaderKernels().
+  std::shared_ptr<const LeaderKernels> kernels;
 };
 
 // The relative pose of the last frame with a blob (pose table set).
@@ -155,8 +210,21 @@ enum class LeaderStage { kGrey, kStabilize, kBgsub, kBlob, kIdentify, kTrack, kP
 inline constexpr int kLeaderStageCount = 8;
 const char* LeaderStageName(LeaderStage stage);
 
+// What the last Process call worked on (the DM642 timing model's inputs,
+// scenarios' latency: dm642_model).
+struct LeaderWork {
+  cv::Size frame;
+  bool blob = false;
+  cv::Rect blob_box;
+  int blob_pixels = 0;  // set pixels of the blob's mask
+  int blob_runs = 0;    // horizontal runs of set pixels in it
+  cv::Rect mean_shift_box;  // empty: no mean shift step this frame
+  int mean_shift_iterations = 0;
+};
+
 class LeaderMomentsPipeline : public LeaderPipeline {
  public:
+  virtual const LeaderWork& last_work() const = 0;
   virtual const LeaderRelativePose& last_pose() const = 0;
   virtual const std::array<double, kLeaderStageCount>& last_stage_ms() const = 0;
   // True while a leader window is held (tracking), false while searching.
@@ -171,14 +239,10 @@ class LeaderMomentsPipeline : public LeaderPipeline {
 // each pose) use it, so that their entries and the pipeline's observations
 // share the renderer's anti-aliasing and the threshold's losses: a thin wing
 // seen edge-on is lost alike in both, and range from area stays unbiased.
-struct LeaderSilhouette {
-  cv::Rect box;
-  cv::Mat mask;  // CV_8UC1 over box, 255 on the leader
-  double area_px = 0;
-  Vec2 centroid_px = Vec2::Zero();
-};
+// `kernels` null: FloatLeaderKernels().
 std::optional<LeaderSilhouette> CutLeaderSilhouette(const cv::Mat& grey, const cv::Mat& background,
-                                                    const LeaderMomentsOptions& options);
+                                                    const LeaderMomentsOptions& options,
+                                                    const LeaderKernels* kernels = nullptr);
 
 // Errors: options that fail Validate(), a pose table without a reference
 // range, or an identification table without entries of leader_object.

@@ -70,6 +70,15 @@ struct RunResult {
   double real_time_factor = 0;
   std::vector<StageTiming> timings;
   std::vector<std::string> notes;  // rate roundings and other build remarks
+  // Per camera with a pipeline: its frames, those perception processed
+  // (latency: dm642_model drops the ones that reach a busy board) and the
+  // median modelled time per processed frame (0 without the model).
+  struct CameraRun {
+    std::string camera;
+    long frames = 0, processed = 0, dropped_busy = 0;
+    double modelled_ms_median = 0;
+  };
+  std::vector<CameraRun> cameras;
 
   std::optional<double> Metric(const std::string& name) const;
 };

@@ -52,6 +52,18 @@ struct LeaderMomentsConfig {
   int db_grid = 2;
   std::filesystem::path db_file;
   double db_range_m = 0;  // range of the built renders; 0: the controller offset's length
+  // `arithmetic`: float (perception/'s kernels) or dm642 (the fixed-point
+  // kernels, perception/dm642/leader_kernels.h; docs/dm642.md).
+  std::string arithmetic = "float";
+  // `latency`: fixed (the camera's latency_ms) or dm642_model (the DM642
+  // timing model's time for each frame is its latency, and frames that
+  // arrive while the board is busy are dropped; needs arithmetic dm642).
+  std::string latency = "fixed";
+  struct Dm642Model {
+    double cpu_clock_mhz = 600;    // DM642-600
+    double emif_efficiency = 0.5;  // dm642::Options::emif_efficiency
+    double extra_ms = 0;           // per frame, for work the model leaves out (the stabiliser)
+  } dm642_model;
   perception::LeaderMomentsOptions options;
   bool needs_table() const { return identify != "none" || pose != "none"; }
 };

@@ -28,6 +28,11 @@ void dm642_approx_median_step(const dm642_u8* DM642_RESTRICT grey,
                               dm642_u8* DM642_RESTRICT background, dm642_u8* DM642_RESTRICT mask,
                               int32_t n, dm642_u8 threshold);
 
+/* diff = |grey - prev| per pixel (_subabs4): the difference image the
+ * leader pipeline's silhouette is weighted by (dm642/coverage.h). */
+void dm642_abs_difference(const dm642_u8* DM642_RESTRICT grey, const dm642_u8* DM642_RESTRICT prev,
+                          dm642_u8* DM642_RESTRICT diff, int32_t n);
+
 #ifdef __cplusplus
 }
 #endif

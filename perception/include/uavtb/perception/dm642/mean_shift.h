@@ -53,6 +53,24 @@ int32_t dm642_mean_shift_track(const dm642_u8* DM642_RESTRICT frame, int32_t str
                                int32_t max_iterations, dm642_rect* DM642_RESTRICT window,
                                int32_t* DM642_RESTRICT rho_q15);
 
+/* The same with a plane of usable pixels (`usable`, 0x00 or 0xFF, rows
+ * `stride` bytes apart as the frame's): the others are left out of every
+ * histogram and weigh 0 in the window's moments, as the float tracker's
+ * hue pixels of too low a saturation or value (its mask). A feature plane of
+ * hue scaled to 0..255 (h 256 / 180) with 256 >> bin_shift bins gives the
+ * float tracker's bins over hue 0..180. Init: DM642_ERR_EMPTY when no pixel
+ * of the box is usable. A null `usable` is the unmasked version. */
+int32_t dm642_mean_shift_init_masked(const dm642_u8* DM642_RESTRICT frame,
+                                     const dm642_u8* DM642_RESTRICT usable, int32_t stride,
+                                     int32_t width, int32_t height, dm642_rect box,
+                                     int32_t bin_shift, dm642_mean_shift_model* DM642_RESTRICT model);
+int32_t dm642_mean_shift_track_masked(const dm642_u8* DM642_RESTRICT frame,
+                                      const dm642_u8* DM642_RESTRICT usable, int32_t stride,
+                                      int32_t width, int32_t height,
+                                      const dm642_mean_shift_model* DM642_RESTRICT model,
+                                      int32_t max_iterations, dm642_rect* DM642_RESTRICT window,
+                                      int32_t* DM642_RESTRICT rho_q15);
+
 #ifdef __cplusplus
 }
 #endif
