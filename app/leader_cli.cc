@@ -52,6 +52,8 @@ LeaderCli::LeaderCli(CLI::App& app) {
                    "ASIFT on the first N queries of each test only (default: all)")
       ->check(CLI::Range(0, 100000));
   eval_->add_flag("--no-features", no_features_, "skip the SIFT and ASIFT columns of Table 2");
+  eval_->add_flag("--dm642", eval_options_.dm642,
+                  "a pose row ZM (DM642): the Zernike look-up on the DM642 fixed-point kernels");
   eval_->add_flag("-q,--quiet", quiet_, "no progress bar");
 }
 
@@ -92,11 +94,11 @@ int LeaderCli::Evaluate(bool quiet) const {
   const auto& tests = scenarios::LeaderTestNames();
   auto print = [&](const char* title, const std::vector<scenarios::LeaderAccuracyRow>& rows) {
     if (rows.empty()) return;
-    std::printf("%s (accuracy %%)\n  %-6s", title, "");
+    std::printf("%s (accuracy %%)\n  %-11s", title, "");
     for (const auto& t : tests) std::printf(" %9s", t.c_str());
     std::printf(" %9s\n", "s 0.7-1.2");
     for (const auto& row : rows) {
-      std::printf("  %-6s", row.method.c_str());
+      std::printf("  %-11s", row.method.c_str());
       for (double p : row.percent) std::printf(" %9.1f", p);
       std::printf("\n");
     }

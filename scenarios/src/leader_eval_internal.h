@@ -43,10 +43,15 @@ struct Query {
 // The record one query yields, kRecordWidth numbers:
 //   identification  HM, CRM, ZM, SIFT, ASIFT correct (1 / 0; NaN: not run),
 //                   then the classes found by ZM and SIFT (-1: none);
-//   pose            HM, CRM, ZM exact (all three angles the true grid values),
-//                   HM, CRM, ZM within one grid step in every angle,
-//                   ZM's scale estimate m00(table) / m00(image).
-inline constexpr int kRecordWidth = 7;
+//   pose            HM, CRM, ZM, ZM on the DM642 kernels exact (all three
+//                   angles the true grid values; NaN: not run), the same
+//                   four within one grid step in every angle, ZM's scale
+//                   estimate m00(table) / m00(image).
+inline constexpr int kRecordWidth = 9;
+inline constexpr int kPoseMethods = 4;     // HM, CRM, ZM, ZM (DM642)
+inline constexpr int kPoseStep = 4;        // first "within one step" field
+inline constexpr int kPoseScale = 8;       // ZM's scale estimate
+inline constexpr const char* kDm642Method = "ZM (DM642)";
 inline constexpr int kIdentMethods = 5;
 inline constexpr const char* kIdentMethodNames[kIdentMethods] = {"HM", "CRM", "ZM", "SIFT",
                                                                  "ASIFT"};
@@ -56,6 +61,7 @@ inline constexpr const char* kIdentMethodNames[kIdentMethods] = {"HM", "CRM", "Z
 class EvalContext {
  public:
   static StatusOr<std::unique_ptr<EvalContext>> Load(const LeaderEvalOptions& options);
+  bool dm642() const { return dm642_table_ != nullptr; }
   // The record of one query; errors (an unreadable image) are internal.
   StatusOr<std::vector<double>> Evaluate(const Query& q) const;
 
@@ -71,6 +77,7 @@ class EvalContext {
   EvalContext() = default;
   Status LoadIdentification(const LeaderEvalOptions& o);
   Status LoadPose(const LeaderEvalOptions& o);
+  Status LoadDm642();
   cv::Mat Distort(const Query& q, const cv::Mat& image, const cv::Mat& segmentation) const;
   std::vector<double> Identify(const Query& q, const cv::Mat& image) const;
   std::vector<double> Pose(const Query& q, const cv::Mat& image) const;
@@ -84,6 +91,10 @@ class EvalContext {
   std::vector<std::unique_ptr<perception::FeatureIdentifier>> feature_ids_;
   int feature_counts_[2] = {0, 0};
   std::vector<std::unique_ptr<perception::PoseTable>> tables_;
+  // The Zernike table on the DM642 kernels (LeaderEvalOptions::dm642; null
+  // otherwise): rebuilt from the database's images on the kernel's 64 x 64
+  // layout, looked up in fixed point (dm642/leader_kernels.h).
+  std::shared_ptr<const perception::PoseTable> dm642_table_;
 };
 
 // Writes the tables, charts, per-level and per-query files and eval.json;

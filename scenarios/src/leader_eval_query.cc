@@ -8,6 +8,8 @@
 
 #include "leader_eval_internal.h"
 #include "uavtb/core/rng.h"
+#include "uavtb/perception/dm642/leader_kernels.h"
+#include "uavtb/perception/dm642/zernike.h"
 #include "uavtb/render/inject/motion_blur.h"
 #include "uavtb/render/inject/noise.h"
 #include "uavtb/render/inject/occlusion.h"
@@ -97,6 +99,29 @@ Status EvalContext::LoadPose(const LeaderEvalOptions& o) {
     }
     tables_.push_back(std::move(table).value());
   }
+  if (o.dm642) return LoadDm642();
+  return Status::Ok();
+}
+
+// The ZM table again, from the same foregrounds as leader-db's, with the
+// Zernike vectors on the kernel's 64 x 64 grid, then rounded into the
+// fixed-point table.
+Status EvalContext::LoadDm642() {
+  perception::PoseTableOptions options = tables_.back()->options();
+  options.signature.vector.zernike.grid_size = DM642_ZERNIKE_GRID;
+  auto table = perception::CreatePoseTable(options);
+  if (!table.ok()) return Status::Internal(table.status().message());
+  for (const ViewLabel& v : pose_labels_.views) {
+    const cv::Mat image = cv::imread((pose_dir_ / v.image).string(), cv::IMREAD_COLOR);
+    if (image.empty()) return Status::Error((pose_dir_ / v.image).string() + ": cannot read");
+    if (Status st = table.value()->Add(v.object, v.angles, ForegroundMask(image)); !st.ok()) {
+      return Status::Error((pose_dir_ / v.image).string() + ": " + st.message());
+    }
+  }
+  std::shared_ptr<const perception::PoseTable> shared = std::move(table).value();
+  auto fixed = perception::CreateDm642PoseTable(shared);
+  if (!fixed.ok()) return Status::Internal(fixed.status().message());
+  dm642_table_ = std::move(fixed).value();
   return Status::Ok();
 }
 
@@ -200,13 +225,18 @@ std::vector<double> EvalContext::Pose(const Query& q, const cv::Mat& image) cons
   const ViewLabel& v = pose_labels_.views[q.view];
   const cv::Mat fg = ForegroundMask(image);
   const double step = pose_labels_.grid.step_deg;
-  std::vector<double> r(kRecordWidth, 0.0);
+  std::vector<double> r(kRecordWidth, kNaN);
+  const auto score = [&](const perception::PoseTable& table, int field) {
+    const perception::PoseEstimate e = table.Lookup(fg, v.object);
+    r[field] = e.found && SamePose(e.angles, v.angles, 1e-6) ? 1 : 0;
+    r[kPoseStep + field] = e.found && SamePose(e.angles, v.angles, step + 1e-6) ? 1 : 0;
+    return e;
+  };
   for (size_t k = 0; k < tables_.size(); ++k) {
-    const perception::PoseEstimate e = tables_[k]->Lookup(fg, v.object);
-    r[k] = e.found && SamePose(e.angles, v.angles, 1e-6) ? 1 : 0;
-    r[3 + k] = e.found && SamePose(e.angles, v.angles, step + 1e-6) ? 1 : 0;
-    if (k == 2) r[6] = e.found ? e.scale : kNaN;
+    const perception::PoseEstimate e = score(*tables_[k], static_cast<int>(k));
+    if (k == 2) r[kPoseScale] = e.found ? e.scale : kNaN;
   }
+  if (dm642_table_) score(*dm642_table_, kPoseMethods - 1);
   return r;
 }
 

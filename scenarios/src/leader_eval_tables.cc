@@ -159,9 +159,11 @@ Status WriteQueries(const EvalContext& c, const std::vector<Query>& queries,
                     const std::vector<std::vector<double>>& records, int set,
                     const fs::path& path) {
   std::string csv = set == kPose
-                        ? "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,HM_step,"
-                          "CRM_step,ZM_step,ZM_scale\n"
+                        ? "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,ZM_DM642,"
+                          "HM_step,CRM_step,ZM_step,ZM_DM642_step,ZM_scale\n"
                         : "test,query,image,class,level,HM,CRM,ZM,SIFT,ASIFT,ZM_class,SIFT_class\n";
+  // Identification records use their first kIdentMethods + 2 fields.
+  const int fields = set == kPose ? kRecordWidth : kIdentMethods + 2;
   const DbLabels& l = c.labels(set);
   for (size_t i = 0; i < queries.size(); ++i) {
     const Query& q = queries[i];
@@ -173,7 +175,7 @@ Status WriteQueries(const EvalContext& c, const std::vector<Query>& queries,
                         : v.class_name;
     csv += "," + LevelText(q.test, q.level);
     const auto& r = records[i];
-    for (int k = 0; k < kRecordWidth; ++k) {
+    for (int k = 0; k < fields; ++k) {
       const bool is_class = set == kIdentification && k >= kIdentMethods;
       csv += "," + (is_class && r[k] >= 0 ? l.classes[static_cast<size_t>(r[k])]
                                           : (is_class ? std::string() : Num(r[k])));
@@ -228,8 +230,8 @@ double ScaleError(const std::vector<Query>& queries,
   std::vector<double> errors;
   for (size_t i = 0; i < queries.size(); ++i) {
     const Query& q = queries[i];
-    if (q.set != kPose || q.test != kScale || !std::isfinite(records[i][6])) continue;
-    errors.push_back(std::abs(records[i][6] * q.level.a * q.level.a - 1));
+    if (q.set != kPose || q.test != kScale || !std::isfinite(records[i][kPoseScale])) continue;
+    errors.push_back(std::abs(records[i][kPoseScale] * q.level.a * q.level.a - 1));
   }
   if (errors.empty()) return kNaN;
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
@@ -285,13 +287,19 @@ Status WriteEvalOutputs(const LeaderEvalOptions& o, const EvalContext& c,
            "); correct when the nearest entry's pitch, yaw and roll all equal the true grid "
            "values. Rows '+-1 step': every angle within one grid step. The paper's values are "
            "the ranges quoted for Zernike moments; it gives no numbers for HM and CRM.";
-  for (int m = 0; m < 3; ++m) {
-    t.methods.push_back(leader_internal::kKinds[m].method);
+  const int methods = c.dm642() ? kPoseMethods : kPoseMethods - 1;
+  for (int m = 0; m < methods; ++m) {
+    t.methods.push_back(m < 3 ? leader_internal::kKinds[m].method : kDm642Method);
     t.ours.push_back(Accuracy(queries, records, kPose, m));
     result->pose.push_back({t.methods.back(), t.ours.back()});
   }
-  for (int m = 0; m < 3; ++m) {
-    t.extra.push_back({t.methods[m] + " +-1 step", Accuracy(queries, records, kPose, 3 + m)});
+  for (int m = 0; m < methods; ++m) {
+    t.extra.push_back(
+        {t.methods[m] + " +-1 step", Accuracy(queries, records, kPose, kPoseStep + m)});
+  }
+  if (c.dm642()) {
+    t.note += " ZM (DM642): the same Zernike look-up on the DM642 fixed-point kernels (Q15 "
+              "magnitudes on the 64 x 64 grid, integer distances; docs/dm642.md).";
   }
   t.paper = PosePaper;
   if (Status st = WriteTable(t, o.out_dir, &result->files); !st.ok()) return st;

@@ -281,6 +281,38 @@ TEST_F(LeaderDbTest, EvalWritesTheTablesAndChartsTheSameForAnyJobs) {
   EXPECT_EQ(Tree(*dir_ / "eval1"), Tree(*dir_ / "eval2"));
 }
 
+TEST_F(LeaderDbTest, ZernikePoseOnTheDm642KernelsStaysWithinTwoPointsOfFloat) {
+  LeaderEvalOptions o;
+  o.data_dir = *dir_ / "db";
+  o.out_dir = *dir_ / "eval_dm642";
+  o.db = 1;
+  o.images = 40;
+  o.identification = false;
+  o.dm642 = true;
+  auto r = RunLeaderEval(o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->pose.size(), 4u);
+  EXPECT_EQ(r->pose[3].method, "ZM (DM642)");
+  // Over all 240 queries (each test's share weighted alike).
+  double zm = 0, fixed = 0;
+  for (int t = 0; t < 6; ++t) {
+    zm += r->pose[2].percent[t] / 6;
+    fixed += r->pose[3].percent[t] / 6;
+  }
+  EXPECT_NEAR(fixed, zm, 2.0);
+  EXPECT_GT(zm, 30.0);  // the tests are not all failures: the comparison means something
+  const std::string csv = ReadFile(o.out_dir / "table3_pose_db1.csv");
+  EXPECT_NE(csv.find("ZM (DM642),ours,"), std::string::npos);
+  EXPECT_NE(csv.find("ZM (DM642) +-1 step,ours,"), std::string::npos);
+  std::istringstream queries(ReadFile(o.out_dir / "queries_pose_db1.csv"));
+  std::string header;
+  std::getline(queries, header);
+  EXPECT_EQ(header,
+            "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,ZM_DM642,HM_step,"
+            "CRM_step,ZM_step,ZM_DM642_step,ZM_scale");
+  std::printf("ZM %.2f %%, ZM (DM642) %.2f %% (mean over the six tests)\n", zm, fixed);
+}
+
 TEST_F(LeaderDbTest, BadOptionsAreOneClearError) {
   LeaderDbOptions o = SmallOptions(*dir_ / "bad");
   o.leader_class = "nope";

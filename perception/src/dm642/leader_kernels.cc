@@ -422,18 +422,36 @@ class Dm642PoseTable final : public PoseTable {
 
   PoseEstimate Lookup(const cv::Mat& mask, int object_index) const override {
     PoseEstimate best;
-    if (mask.empty() || mask.type() != CV_8UC1 || mask.cols > 256 || mask.rows > 256) return best;
+    if (mask.empty() || mask.type() != CV_8UC1) return best;
+    // The silhouette's box, decimated into the moments' 256 x 256 domain
+    // when larger (the magnitudes and the tilt are scale invariant; the
+    // scale uses the full-resolution area).
+    const cv::Rect box = cv::boundingRect(mask);
+    if (box.empty()) return best;
+    const cv::Mat roi = mask(box);
+    const int32_t area = cv::countNonZero(roi);
+    const int factor = (std::max(box.width, box.height) + DM642_MAX_SIDE_BINARY - 1) /
+                       DM642_MAX_SIDE_BINARY;
+    cv::Mat region = roi;
+    if (factor > 1) {
+      region.create(box.height / factor, box.width / factor, CV_8UC1);
+      if (region.empty() || dm642_decimate_mask(roi.data, static_cast<int32_t>(roi.step), roi.cols,
+                                                roi.rows, factor, region.data,
+                                                static_cast<int32_t>(region.step)) != 0) {
+        return best;
+      }
+    }
     dm642_raw_moments raw;
     dm642_central_moments central;
-    if (dm642_raw_moments_u8(mask.data, static_cast<int32_t>(mask.step), mask.cols, mask.rows,
-                             DM642_WEIGHT_BINARY, &raw) != 0 ||
+    if (dm642_raw_moments_u8(region.data, static_cast<int32_t>(region.step), region.cols,
+                             region.rows, DM642_WEIGHT_BINARY, &raw) != 0 ||
         dm642_central_moments_from_raw(&raw, &central) != 0 || central.mu20 + central.mu02 <= 0) {
       return best;
     }
     std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
     std::array<int32_t, DM642_ZERNIKE_MOMENTS> z{};
-    if (dm642_zernike_magnitudes_q15(mask.data, static_cast<int32_t>(mask.step), mask.cols,
-                                     mask.rows, &ZernikeTables(), grid.data(), z.data()) != 0) {
+    if (dm642_zernike_magnitudes_q15(region.data, static_cast<int32_t>(region.step), region.cols,
+                                     region.rows, &ZernikeTables(), grid.data(), z.data()) != 0) {
       return best;
     }
     const auto& entries = base_->entries();
@@ -460,7 +478,7 @@ class Dm642PoseTable final : public PoseTable {
     best.tilt_rad = dm642_tilt_q30(&central) / 1073741824.0;
     best.in_plane_rad = InPlaneRotationRad(best.tilt_rad, e.theta_rad);
     dm642_uq16_16 scale = 0;
-    dm642_scale_ratio_uq16(m00_[best.entry], raw.m00, &scale);
+    dm642_scale_ratio_uq16(m00_[best.entry], area, &scale);
     best.scale = scale / 65536.0;
     best.range_m = RangeFromScale(base_->options().reference_range_m, best.scale);
     return best;

@@ -79,3 +79,22 @@ void dm642_dilate_3x3(const uint32_t* DM642_RESTRICT src, uint32_t* DM642_RESTRI
                       int32_t width, int32_t height) {
   Morph3x3(src, dst, width, height, 0);
 }
+
+int32_t dm642_decimate_mask(const dm642_u8* DM642_RESTRICT src, int32_t stride, int32_t width,
+                            int32_t height, int32_t factor, dm642_u8* DM642_RESTRICT dst,
+                            int32_t dst_stride) {
+  int32_t x, y, u, v;
+  const int32_t half = factor * factor; /* 2 x count >= factor^2: at least half set */
+  if (factor < 1 || factor > 16 || width < 1 || height < 1) return -1;
+  for (y = 0; y < height / factor; ++y) {
+    for (x = 0; x < width / factor; ++x) {
+      int32_t count = 0;
+      for (v = 0; v < factor; ++v) {
+        const dm642_u8* row = src + (y * factor + v) * stride + x * factor;
+        for (u = 0; u < factor; ++u) count += row[u] != 0;
+      }
+      dst[y * dst_stride + x] = (dm642_u8)(2 * count >= half ? 255 : 0);
+    }
+  }
+  return 0;
+}

@@ -149,6 +149,10 @@ struct LeaderEvalOptions {
   // An ASIFT query matches ~2000 descriptors against every Database-3
   // image's (~340 000 in all): seconds per query on one core.
   int asift_images = -1;
+  // A pose row "ZM (DM642)": the Zernike look-up on the DM642 fixed-point
+  // kernels (dm642/leader_kernels.h), its table rebuilt from the
+  // database's images on the kernel's 64 x 64 layout.
+  bool dm642 = false;
   bool progress = false;
   Status Validate() const;
 };

@@ -51,8 +51,9 @@ StatusOr<std::unique_ptr<MeanShiftTracker>> CreateDm642MeanShiftTracker(
 // to the first), the tilt by dm642_tilt_q30 and the scale by
 // dm642_scale_ratio_uq16 against the entry's m00 rounded to a pixel. The
 // entries are `table`'s, rounded to Q15 once (on the board a constant
-// image); adding entries is an error. Masks of more than 256 x 256 pixels
-// find nothing. Errors: a table that is not Zernike magnitudes of order <=
+// image); adding entries is an error. A silhouette whose box exceeds the
+// moments' 256 x 256 is decimated into it first (dm642_decimate_mask; the
+// scale keeps the full-resolution area). Errors: a table that is not Zernike magnitudes of order <=
 // 12 with radius_scale 2.5 and grid_size 64 (the kernel's layout).
 StatusOr<std::shared_ptr<const PoseTable>> CreateDm642PoseTable(
     std::shared_ptr<const PoseTable> table);

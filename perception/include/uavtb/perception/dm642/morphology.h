@@ -36,6 +36,14 @@ void dm642_erode_3x3(const uint32_t* DM642_RESTRICT src, uint32_t* DM642_RESTRIC
 void dm642_dilate_3x3(const uint32_t* DM642_RESTRICT src, uint32_t* DM642_RESTRICT dst,
                       int32_t width, int32_t height);
 
+/* dst (width / factor x height / factor, the remainders dropped) = 255
+ * where at least half the factor x factor block of src is set, else 0: a
+ * silhouette brought within a kernel's domain (the moments' 256 x 256) at
+ * the cost of its finest detail. factor 1..16; 0, or -1 for bad sizes. */
+int32_t dm642_decimate_mask(const dm642_u8* DM642_RESTRICT src, int32_t stride, int32_t width,
+                            int32_t height, int32_t factor, dm642_u8* DM642_RESTRICT dst,
+                            int32_t dst_stride);
+
 #ifdef __cplusplus
 }
 #endif
