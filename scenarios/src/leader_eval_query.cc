@@ -103,13 +103,12 @@ Status EvalContext::LoadPose(const LeaderEvalOptions& o) {
   return Status::Ok();
 }
 
-// The ZM table again, from the same foregrounds as leader-db's, with the
-// Zernike vectors on the kernel's 64 x 64 grid, then rounded into the
-// fixed-point table.
+// The ZM table again, from the same foregrounds as leader-db's, measured by
+// the DM642 kernels themselves (as a table built on the board).
 Status EvalContext::LoadDm642() {
   perception::PoseTableOptions options = tables_.back()->options();
   options.signature.vector.zernike.grid_size = DM642_ZERNIKE_GRID;
-  auto table = perception::CreatePoseTable(options);
+  auto table = perception::CreateEmptyDm642PoseTable(options);
   if (!table.ok()) return Status::Internal(table.status().message());
   for (const ViewLabel& v : pose_labels_.views) {
     const cv::Mat image = cv::imread((pose_dir_ / v.image).string(), cv::IMREAD_COLOR);
@@ -118,10 +117,7 @@ Status EvalContext::LoadDm642() {
       return Status::Error((pose_dir_ / v.image).string() + ": " + st.message());
     }
   }
-  std::shared_ptr<const perception::PoseTable> shared = std::move(table).value();
-  auto fixed = perception::CreateDm642PoseTable(shared);
-  if (!fixed.ok()) return Status::Internal(fixed.status().message());
-  dm642_table_ = std::move(fixed).value();
+  dm642_table_ = std::move(table).value();
   return Status::Ok();
 }
 

@@ -200,6 +200,18 @@ TEST(Dm642LeaderKernels, FixedPointTableFindsTheFloatTablesEntries) {
   }
   EXPECT_GE(agree, tried - 1);
   EXPECT_FALSE(std::const_pointer_cast<PoseTable>(fixed)->AddEntry({}).ok());
+  // Built through the kernels, the table finds its own entries exactly.
+  PoseTableOptions opts = table->options();
+  auto board = CreateEmptyDm642PoseTable(opts).value();
+  for (const PoseEntry& e : table->entries()) {
+    ASSERT_TRUE(board->Add(0, e.angles, test::ProjectAirframe(e.angles, 160, 90)).ok());
+  }
+  for (size_t i = 0; i < board->entries().size(); ++i) {
+    const PoseEstimate b = board->Lookup(test::ProjectAirframe(board->entries()[i].angles, 160, 90), 0);
+    EXPECT_EQ(b.entry, i);
+    EXPECT_EQ(b.distance, 0.0);
+    EXPECT_DOUBLE_EQ(b.scale, 1.0);
+  }
 }
 
 TEST(Dm642LeaderKernels, TablesOfAnotherLayoutAreRefusedByName) {

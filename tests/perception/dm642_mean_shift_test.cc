@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <opencv2/imgproc.hpp>
 
 #include "uavtb/perception/dm642/mean_shift.h"
@@ -73,6 +74,29 @@ TEST(Dm642MeanShift, RejectsBoxesOutsideTheFrameAndStopsOnEmptyWeights) {
   EXPECT_EQ(dm642_mean_shift_track(grey.data, 320, 320, 240, &model, 10, &window, &rho), 0);
   EXPECT_EQ(window.x, 100) << "no weight: no move";
   EXPECT_EQ(rho, 0);
+}
+
+TEST(Dm642MeanShift, ReciprocalDivisionIsCsFloorDivision) {
+  // floor(n / d) against C's division (truncation corrected to floor) on
+  // the corners of the domain and a million seeded draws across it.
+  auto floor_div = [](int64_t n, int64_t d) { return n / d - (n % d != 0 && n < 0); };
+  const int64_t dmax = (int64_t{1} << 30) - 1, nmax = (int64_t{1} << 38) - 1;
+  for (int64_t d : {int64_t{1}, int64_t{2}, int64_t{3}, int64_t{255}, int64_t{256}, int64_t{257},
+                    int64_t{65535}, int64_t{65536}, int64_t{131071}, dmax}) {
+    for (int64_t n : {int64_t{0}, int64_t{1}, int64_t{-1}, d - 1, d, d + 1, -d, -d - 1, 3 * d - 1,
+                      nmax, -nmax, int64_t{123456789}}) {
+      EXPECT_EQ(dm642_divide_by_reciprocal(n, d), floor_div(n, d)) << n << " / " << d;
+    }
+  }
+  std::mt19937_64 rng(42);
+  int wrong = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    const int64_t d = 1 + static_cast<int64_t>(rng() >> (34 + rng() % 30));  // all magnitudes
+    const int64_t n = static_cast<int64_t>(rng() >> (26 + rng() % 38)) * (rng() % 2 ? 1 : -1);
+    if (d > dmax || n > nmax || n < -nmax) continue;
+    wrong += dm642_divide_by_reciprocal(n, d) != floor_div(n, d);
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace

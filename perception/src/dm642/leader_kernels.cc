@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <utility>
@@ -405,63 +406,94 @@ const dm642_zernike_tables& ZernikeTables() {
   return *tables;
 }
 
-class Dm642PoseTable final : public PoseTable {
- public:
-  Dm642PoseTable(std::shared_ptr<const PoseTable> base, int moments)
-      : base_(std::move(base)), moments_(moments) {
-    for (const PoseEntry& e : base_->entries()) {
-      for (int j = 0; j < moments_; ++j) {
-        q15_.push_back(static_cast<int32_t>(std::lround(e.signature[j] * 32768.0)));
-      }
-      m00_.push_back(static_cast<int32_t>(std::lround(e.m00)));
+// A silhouette measured by the kernels: |Z_nl| in Q15, its central moments
+// (for the tilt) and its full-resolution area.
+struct Measured {
+  std::array<int32_t, DM642_ZERNIKE_MOMENTS> z{};
+  dm642_central_moments central{};
+  int32_t area = 0;
+};
+
+// The silhouette's box, decimated into the moments' 256 x 256 domain when
+// larger (the magnitudes and the tilt are scale invariant; the area stays
+// the full-resolution one). nullopt: no mask, nothing set, no extent.
+std::optional<Measured> Measure(const cv::Mat& mask) {
+  if (mask.empty() || mask.type() != CV_8UC1) return std::nullopt;
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.empty()) return std::nullopt;
+  const cv::Mat roi = mask(box);
+  Measured m;
+  m.area = cv::countNonZero(roi);
+  const int factor =
+      (std::max(box.width, box.height) + DM642_MAX_SIDE_BINARY - 1) / DM642_MAX_SIDE_BINARY;
+  cv::Mat region = roi;
+  if (factor > 1) {
+    region.create(box.height / factor, box.width / factor, CV_8UC1);
+    if (region.empty() ||
+        dm642_decimate_mask(roi.data, static_cast<int32_t>(roi.step), roi.cols, roi.rows, factor,
+                            region.data, static_cast<int32_t>(region.step)) != 0) {
+      return std::nullopt;
     }
   }
+  dm642_raw_moments raw;
+  if (dm642_raw_moments_u8(region.data, static_cast<int32_t>(region.step), region.cols,
+                           region.rows, DM642_WEIGHT_BINARY, &raw) != 0 ||
+      dm642_central_moments_from_raw(&raw, &m.central) != 0 ||
+      m.central.mu20 + m.central.mu02 <= 0) {
+    return std::nullopt;
+  }
+  std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
+  if (dm642_zernike_magnitudes_q15(region.data, static_cast<int32_t>(region.step), region.cols,
+                                   region.rows, &ZernikeTables(), grid.data(), m.z.data()) != 0) {
+    return std::nullopt;
+  }
+  return m;
+}
 
-  Status Add(int, const PoseAngles&, const cv::Mat&) override { return ReadOnly(); }
-  Status AddEntry(PoseEntry) override { return ReadOnly(); }
+class Dm642PoseTable final : public PoseTable {
+ public:
+  // Entries rounded from a float table's.
+  explicit Dm642PoseTable(const PoseTable& base)
+      : options_(base.options()), signature_(base.signature()), entries_(base.entries()) {
+    for (const PoseEntry& e : entries_) Keep(e, nullptr);
+  }
+  // Empty, filled by Add through the kernels.
+  Dm642PoseTable(const PoseTableOptions& options, MomentSignature signature)
+      : options_(options), signature_(std::move(signature)) {}
+
+  // The entry of `mask` as the kernels measure it: the Q15 magnitudes (kept
+  // as they are; entries() shows them / 2^15), the kernel's tilt and the
+  // mask's area.
+  Status Add(int object_index, const PoseAngles& angles, const cv::Mat& mask) override {
+    if (object_index < 0) return Status::Error("dm642 pose table: negative object index");
+    const std::optional<Measured> m = Measure(mask);
+    if (!m) return Status::Error("dm642 pose table: the mask has no extent the kernels can measure");
+    PoseEntry e;
+    e.object_index = object_index;
+    e.angles = angles;
+    for (size_t j = 0; j < signature_.size(); ++j) e.signature.push_back(m->z[j] / 32768.0);
+    e.theta_rad = dm642_tilt_q30(&m->central) / 1073741824.0;
+    e.m00 = m->area;
+    entries_.push_back(e);
+    Keep(entries_.back(), m->z.data());
+    return Status::Ok();
+  }
+  Status AddEntry(PoseEntry) override {
+    return Status::Error("dm642 pose table: entries come from masks (Add) or a float table");
+  }
 
   PoseEstimate Lookup(const cv::Mat& mask, int object_index) const override {
     PoseEstimate best;
-    if (mask.empty() || mask.type() != CV_8UC1) return best;
-    // The silhouette's box, decimated into the moments' 256 x 256 domain
-    // when larger (the magnitudes and the tilt are scale invariant; the
-    // scale uses the full-resolution area).
-    const cv::Rect box = cv::boundingRect(mask);
-    if (box.empty()) return best;
-    const cv::Mat roi = mask(box);
-    const int32_t area = cv::countNonZero(roi);
-    const int factor = (std::max(box.width, box.height) + DM642_MAX_SIDE_BINARY - 1) /
-                       DM642_MAX_SIDE_BINARY;
-    cv::Mat region = roi;
-    if (factor > 1) {
-      region.create(box.height / factor, box.width / factor, CV_8UC1);
-      if (region.empty() || dm642_decimate_mask(roi.data, static_cast<int32_t>(roi.step), roi.cols,
-                                                roi.rows, factor, region.data,
-                                                static_cast<int32_t>(region.step)) != 0) {
-        return best;
-      }
-    }
-    dm642_raw_moments raw;
-    dm642_central_moments central;
-    if (dm642_raw_moments_u8(region.data, static_cast<int32_t>(region.step), region.cols,
-                             region.rows, DM642_WEIGHT_BINARY, &raw) != 0 ||
-        dm642_central_moments_from_raw(&raw, &central) != 0 || central.mu20 + central.mu02 <= 0) {
-      return best;
-    }
-    std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
-    std::array<int32_t, DM642_ZERNIKE_MOMENTS> z{};
-    if (dm642_zernike_magnitudes_q15(region.data, static_cast<int32_t>(region.step), region.cols,
-                                     region.rows, &ZernikeTables(), grid.data(), z.data()) != 0) {
-      return best;
-    }
-    const auto& entries = base_->entries();
+    const std::optional<Measured> m = Measure(mask);
+    if (!m) return best;
+    const int moments = static_cast<int>(signature_.size());
     int64_t best_sq = 0;
-    for (size_t i = 0; i < entries.size(); ++i) {
-      if (object_index != kAnyObject && entries[i].object_index != object_index) continue;
-      const int32_t* e = q15_.data() + i * moments_;
+    for (size_t i = 0; i < entries_.size(); ++i) {
+      if (object_index != kAnyObject && entries_[i].object_index != object_index) continue;
+      const int32_t* e = q15_.data() + i * moments;
       int64_t sq = 0;  // < 49 x 2^32: a 40-bit sum on the board
-      for (int j = 0; j < moments_; ++j) {
-        const int64_t d = z[j] - e[j];
+      for (int j = 0; j < moments; ++j) {
+        const int64_t d = m->z[j] - e[j];
         sq += d * d;
       }
       if (!best.found || sq < best_sq) {
@@ -471,33 +503,56 @@ class Dm642PoseTable final : public PoseTable {
       }
     }
     if (!best.found) return best;
-    const PoseEntry& e = entries[best.entry];
+    const PoseEntry& e = entries_[best.entry];
     best.distance = std::sqrt(static_cast<double>(best_sq)) / 32768.0;
     best.object_index = e.object_index;
     best.angles = e.angles;
-    best.tilt_rad = dm642_tilt_q30(&central) / 1073741824.0;
+    best.tilt_rad = dm642_tilt_q30(&m->central) / 1073741824.0;
     best.in_plane_rad = InPlaneRotationRad(best.tilt_rad, e.theta_rad);
     dm642_uq16_16 scale = 0;
-    dm642_scale_ratio_uq16(m00_[best.entry], area, &scale);
+    dm642_scale_ratio_uq16(m00_[best.entry], m->area, &scale);
     best.scale = scale / 65536.0;
-    best.range_m = RangeFromScale(base_->options().reference_range_m, best.scale);
+    best.range_m = RangeFromScale(options_.reference_range_m, best.scale);
     return best;
   }
 
-  const std::vector<PoseEntry>& entries() const override { return base_->entries(); }
-  const PoseTableOptions& options() const override { return base_->options(); }
-  const MomentSignature& signature() const override { return base_->signature(); }
+  const std::vector<PoseEntry>& entries() const override { return entries_; }
+  const PoseTableOptions& options() const override { return options_; }
+  const MomentSignature& signature() const override { return signature_; }
 
  private:
-  static Status ReadOnly() {
-    return Status::Error("dm642 pose table: read-only (its entries are its float table's)");
+  // The entry's Q15 vector (the kernel's, or its float vector rounded) and
+  // its m00 rounded to a pixel.
+  void Keep(const PoseEntry& e, const int32_t* z) {
+    for (size_t j = 0; j < signature_.size(); ++j) {
+      q15_.push_back(z != nullptr ? z[j]
+                                  : static_cast<int32_t>(std::lround(e.signature[j] * 32768.0)));
+    }
+    m00_.push_back(static_cast<int32_t>(std::lround(e.m00)));
   }
 
-  std::shared_ptr<const PoseTable> base_;
-  int moments_;
-  std::vector<int32_t> q15_;  // entries x moments_
+  PoseTableOptions options_;
+  MomentSignature signature_;
+  std::vector<PoseEntry> entries_;
+  std::vector<int32_t> q15_;  // entries x signature size
   std::vector<int32_t> m00_;
 };
+
+// The options the kernels can look up with, or the error naming the rest.
+Status CheckDm642Options(const PoseTableOptions& options) {
+  const MomentSignatureOptions& s = options.signature;
+  const ZernikeOptions& z = s.vector.zernike;
+  if (s.kind != MomentKind::kZernike || z.max_order > DM642_ZERNIKE_MAX_ORDER ||
+      z.radius_scale != 2.5 || z.grid_size != DM642_ZERNIKE_GRID) {
+    return Status::Error(
+        "dm642 pose table: the kernels need Zernike magnitudes of order <= 12 with radius_scale "
+        "2.5 and grid_size 64 (this table: " +
+        std::string(s.kind == MomentKind::kZernike ? "Zernike" : "not Zernike") + ", order " +
+        std::to_string(z.max_order) + ", radius_scale " + FormatNumber(z.radius_scale) +
+        ", grid_size " + std::to_string(z.grid_size) + ")");
+  }
+  return Status::Ok();
+}
 
 }  // namespace
 
@@ -530,24 +585,22 @@ StatusOr<std::unique_ptr<MeanShiftTracker>> CreateDm642MeanShiftTracker(
 StatusOr<std::shared_ptr<const PoseTable>> CreateDm642PoseTable(
     std::shared_ptr<const PoseTable> table) {
   if (!table) return Status::Error("dm642 pose table: no table");
-  const MomentSignatureOptions& s = table->options().signature;
-  const ZernikeOptions& z = s.vector.zernike;
-  if (s.kind != MomentKind::kZernike || z.max_order > DM642_ZERNIKE_MAX_ORDER ||
-      z.radius_scale != 2.5 || z.grid_size != DM642_ZERNIKE_GRID) {
-    return Status::Error(
-        "dm642 pose table: the kernels need Zernike magnitudes of order <= 12 with radius_scale "
-        "2.5 and grid_size 64 (this table: " +
-        std::string(s.kind == MomentKind::kZernike ? "Zernike" : "not Zernike") + ", order " +
-        std::to_string(z.max_order) + ", radius_scale " + std::to_string(z.radius_scale) +
-        ", grid_size " + std::to_string(z.grid_size) + ")");
-  }
-  const int moments = static_cast<int>(table->signature().size());
+  if (Status st = CheckDm642Options(table->options()); !st.ok()) return st;
   for (const PoseEntry& e : table->entries()) {
     if (!(e.m00 >= 0.5 && e.m00 < (1 << 22))) {
       return Status::Error("dm642 pose table: an entry's m00 is outside [0.5, 2^22)");
     }
   }
-  return std::shared_ptr<const PoseTable>(std::make_shared<Dm642PoseTable>(std::move(table), moments));
+  return std::shared_ptr<const PoseTable>(std::make_shared<Dm642PoseTable>(*table));
+}
+
+StatusOr<std::unique_ptr<PoseTable>> CreateEmptyDm642PoseTable(const PoseTableOptions& options) {
+  if (Status st = options.Validate(); !st.ok()) return st;
+  if (Status st = CheckDm642Options(options); !st.ok()) return st;
+  auto signature = MomentSignature::Create(options.signature);
+  if (!signature.ok()) return signature.status();
+  return std::unique_ptr<PoseTable>(
+      std::make_unique<Dm642PoseTable>(options, std::move(signature).value()));
 }
 
 }  // namespace uavtb::perception

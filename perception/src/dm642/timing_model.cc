@@ -113,6 +113,7 @@ Status Options::Validate() const {
   const std::pair<const char*, double> fields[] = {{"cpu_clock_hz", cpu_clock_hz},
                                                    {"divide32_cycles", divide32_cycles},
                                                    {"divide40_cycles", divide40_cycles},
+                                                   {"reciprocal_divide_cycles", reciprocal_divide_cycles},
                                                    {"isqrt40_cycles", isqrt40_cycles},
                                                    {"multiply40_cycles", multiply40_cycles},
                                                    {"load_add_store_cycles", load_add_store_cycles},
@@ -277,18 +278,19 @@ KernelTime MeanShiftTime(int64_t window_width, int64_t window_height, int64_t it
                          int64_t bins, const Options& o) {
   const double window = static_cast<double>(window_width * window_height);
   // Per iteration: the weight moments (per row one 40-bit product s0 * y),
-  // two Shift() rounded divisions (2 routine calls each), clamps.
+  // two Shift() rounded divisions by reciprocal, clamps.
   double c =
       static_cast<double>(iterations) *
       (LoopCycles(kWindowMoments, window_width, window_height, o) +
-       static_cast<double>(window_height) * (o.multiply40_cycles + 4) + 4 * o.divide40_cycles + 20);
+       static_cast<double>(window_height) * (o.multiply40_cycles + 4) +
+       2 * o.reciprocal_divide_cycles + 20);
   // Candidate histogram: clear 256 counts, the recurrence-bound pixel loop.
   c += LoopCycles(kGridClear, 256, 1, o) +
        LoopCycles(HistogramLoop(o), window_width, window_height, o);
   // Bhattacharyya: per bin a product and an isqrt; the total's isqrt; one
-  // rounded division.
+  // rounded division by reciprocal.
   c += static_cast<double>(bins) * (2 * o.multiply40_cycles + o.isqrt40_cycles) + o.isqrt40_cycles +
-       2 * o.divide40_cycles + o.call_cycles;
+       o.reciprocal_divide_cycles + o.call_cycles;
   // The window starts in SDRAM (the captured frame); after the first pass it
   // is in L2. The weights (256 B) and counts (1 KB) stay in L1D.
   return Make("mean shift", c,

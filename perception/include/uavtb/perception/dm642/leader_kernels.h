@@ -51,11 +51,18 @@ StatusOr<std::unique_ptr<MeanShiftTracker>> CreateDm642MeanShiftTracker(
 // to the first), the tilt by dm642_tilt_q30 and the scale by
 // dm642_scale_ratio_uq16 against the entry's m00 rounded to a pixel. The
 // entries are `table`'s, rounded to Q15 once (on the board a constant
-// image); adding entries is an error. A silhouette whose box exceeds the
+// image); adding entries to it is an error. A silhouette whose box exceeds the
 // moments' 256 x 256 is decimated into it first (dm642_decimate_mask; the
 // scale keeps the full-resolution area). Errors: a table that is not Zernike magnitudes of order <=
 // 12 with radius_scale 2.5 and grid_size 64 (the kernel's layout).
 StatusOr<std::shared_ptr<const PoseTable>> CreateDm642PoseTable(
     std::shared_ptr<const PoseTable> table);
+
+// An empty table of the same kind whose entries Add measures with the
+// kernels themselves (Q15 magnitudes, the kernel's tilt, the mask's area):
+// a table built on the board, so that entries and queries share every
+// rounding and the decimation of large silhouettes. AddEntry is an error.
+// Errors: options as above, or that fail Validate().
+StatusOr<std::unique_ptr<PoseTable>> CreateEmptyDm642PoseTable(const PoseTableOptions& options);
 
 }  // namespace uavtb::perception

@@ -12,7 +12,8 @@
  * (and for y) rounded to nearest with ties toward +inf (cvRound rounds them
  * to even: the two can differ by 1 px on exact ties), the window clamped to
  * the frame; stop when it does not move, when m00 = 0, or after
- * max_iterations. Divisions: two per iteration (run-time routine).
+ * max_iterations. No division routine: every quotient (the shifts, the
+ * weights, rho) is dm642_divide_by_reciprocal's.
  *
  * Similarity: rho = sum_u sqrt(c_u q_u) / sqrt(C Q) over candidate counts c
  * and model counts q (C, Q their sums), each root an integer square root of
@@ -22,6 +23,7 @@
 #ifndef UAVTB_PERCEPTION_DM642_MEAN_SHIFT_H_
 #define UAVTB_PERCEPTION_DM642_MEAN_SHIFT_H_
 
+#include "uavtb/perception/dm642/c64x.h"
 #include "uavtb/perception/dm642/fixed_point.h"
 
 #ifdef __cplusplus
@@ -38,6 +40,13 @@ typedef struct dm642_mean_shift_model {
   uint32_t total;
   dm642_u8 weight[256]; /* per grey level */
 } dm642_mean_shift_model;
+
+/* floor(n / d) for 0 < d < 2^30 and |n| < 2^38 without the run-time divide
+ * routine (the C64x has no divide instruction): a 256-entry table of Q16
+ * reciprocals of the divisor's leading nine bits, one Newton step, the
+ * quotient from n's 22 leading bits, then exact multiply-and-compare
+ * corrections (at most |q| 2^-14 + 2). Equal to C's floor division. */
+dm642_l40 dm642_divide_by_reciprocal(dm642_l40 n, dm642_l40 d);
 
 /* Builds the model from `box` (inside the frame, at most 65536 pixels) of a
  * width x height frame. 0; DM642_ERR_DOMAIN for a box outside the frame, too

@@ -49,6 +49,10 @@ struct Options {
   // 40-bit long division or remainder (__divli/__remli). Assumed, 2.5 x the
   // 32-bit routine for the wider operand.
   double divide40_cycles = 100;
+  // Assumed: dm642_divide_by_reciprocal (mean shift): table load (LDH, 4
+  // delay slots), normalise (LMBD), the Newton step's two products, the
+  // quotient's product and one or two multiply-and-compare corrections.
+  double reciprocal_divide_cycles = 30;
   // dm642_isqrt40: up to 20 dependent digit steps of ~4 cycles. Assumed.
   double isqrt40_cycles = 90;
   // A 40-bit product of two ints (no 32 x 32 multiply on the C64x; built
