@@ -36,7 +36,7 @@ target_compile_definitions(bench_datagen PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURC
 # The leader_moments pipeline per 640 x 480 frame, with per-stage times, on
 # the pipeline tests' synthetic scene.
 add_executable(bench_leader_pipeline bench_leader_pipeline.cc)
-target_link_libraries(bench_leader_pipeline PRIVATE uavtb_perception opencv_imgproc
+target_link_libraries(bench_leader_pipeline PRIVATE uavtb_perception uavtb_dm642_host opencv_imgproc
                                             benchmark::benchmark uavtb_warnings)
 target_include_directories(bench_leader_pipeline PRIVATE ${UAVTB_SOURCE_DIR}/tests/perception)
 target_compile_definitions(bench_leader_pipeline PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}")

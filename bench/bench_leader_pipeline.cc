@@ -11,7 +11,9 @@
 // The counters are milliseconds per frame: `target_ms` is stabilise +
 // background subtraction (with the window's background) + blob +
 // identification + pose; `track_ms` (mean shift) and `filter_ms` (the
-// Kalman filter) come on top.
+// Kalman filter) come on top. dm642 = 1: the same pipeline on the DM642
+// fixed-point kernels as emulated here (arithmetic: dm642; their table
+// measured by the kernels), to set beside the float ones, not a DM642 time.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "leader_moments_scene.h"
+#include "uavtb/perception/dm642/leader_kernels.h"
 #include "uavtb/perception/leader_moments_pipeline.h"
 
 namespace {
@@ -32,6 +35,8 @@ const cv::Point2d kCentre(319.5, 239.5);
 struct Fixture {
   std::vector<uavtb::render::Frame> frames;
   std::shared_ptr<const perception::PoseTable> table;
+  // The same entries measured by the DM642 kernels (arithmetic: dm642).
+  std::shared_ptr<const perception::PoseTable> dm642_table;
 };
 
 const Fixture& Scene() {
@@ -51,6 +56,9 @@ const Fixture& Scene() {
     perception::PoseTableOptions options;
     options.reference_range_m = 20;
     auto table = perception::CreatePoseTable(options).value();
+    perception::PoseTableOptions fixed_options = options;
+    fixed_options.signature.vector.zernike.grid_size = 64;
+    auto fixed = perception::CreateEmptyDm642PoseTable(fixed_options).value();
     const cv::Mat padded = [&] {
       cv::Mat m = cv::Mat::zeros(cut->mask.rows + 40, cut->mask.cols + 40, CV_8UC1);
       cut->mask.copyTo(m(cv::Rect(20, 20, cut->mask.cols, cut->mask.rows)));
@@ -63,8 +71,10 @@ const Fixture& Scene() {
       cv::warpAffine(padded, turned, cv::getRotationMatrix2D(c, 0.5 * k, 1.0), padded.size(),
                      cv::INTER_NEAREST);
       if (!table->Add(0, poses[k], turned).ok()) std::abort();
+      if (!fixed->Add(0, poses[k], turned).ok()) std::abort();
     }
     f.table = std::move(table);
+    f.dm642_table = std::move(fixed);
     return f;
   }();
   return fixture;
@@ -77,7 +87,15 @@ void BM_LeaderPipeline(benchmark::State& state) {
   o.bgsub = static_cast<perception::BgsubMethod>(state.range(0));
   o.identify_every_n_frames = 1;
   o.tracker.leader_span_m = 2.0;
-  auto pipeline = perception::CreateLeaderMomentsPipeline(o, {f.table, f.table}).value();
+  const bool dm642 = state.range(1) == 1;
+  perception::LeaderMomentsResources resources{f.table, f.table, nullptr};
+  if (dm642) resources = {f.dm642_table, f.dm642_table, perception::Dm642LeaderKernels()};
+  auto made = perception::CreateLeaderMomentsPipeline(o, resources);
+  if (!made.ok()) {
+    state.SkipWithError(made.status().message().c_str());
+    return;
+  }
+  auto pipeline = std::move(made).value();
   uavtb::VehicleState ego = perception::testing::Ego();
   const uavtb::Vec3 expected(20, 0, 0);
   // Acquire first: the measured frames are tracked ones.
@@ -109,14 +127,17 @@ void BM_LeaderPipeline(benchmark::State& state) {
   state.counters["target_ms"] = target;
   state.counters["track_ms"] = mean(LeaderStage::kTrack);
   state.counters["filter_ms"] = mean(LeaderStage::kFilter);
-  state.SetLabel(perception::BgsubMethodName(o.bgsub));
+  state.SetLabel(std::string(perception::BgsubMethodName(o.bgsub)) + (dm642 ? " dm642" : " float"));
 }
 
 BENCHMARK(BM_LeaderPipeline)
-    ->ArgName("bgsub")
-    ->Arg(static_cast<int>(perception::BgsubMethod::kFrameDifference))
-    ->Arg(static_cast<int>(perception::BgsubMethod::kApproxMedian))
-    ->Arg(static_cast<int>(perception::BgsubMethod::kMixtureOfGaussians))
+    ->ArgNames({"bgsub", "dm642"})
+    ->Args({static_cast<int>(perception::BgsubMethod::kFrameDifference), 0})
+    ->Args({static_cast<int>(perception::BgsubMethod::kApproxMedian), 0})
+    ->Args({static_cast<int>(perception::BgsubMethod::kMixtureOfGaussians), 0})
+    // The DM642 kernels, emulated on this host (arithmetic: dm642).
+    ->Args({static_cast<int>(perception::BgsubMethod::kFrameDifference), 1})
+    ->Args({static_cast<int>(perception::BgsubMethod::kApproxMedian), 1})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);

@@ -5,8 +5,20 @@
 # its own leader's airframe, mean shift, Zernike pose look-up), 18 m behind
 # it, 6 to 12 m to the side and 3 to 6 m below. Every vehicle is a
 # different multirotor class with its own livery, so a follower's table
-# knows only its own leader. Vehicle 1 flies east for 33 s, turns 45
-# degrees left, and after 40 s more 45 degrees right again, over 120 s.
+# knows only its own leader. Vehicle 1 flies east, turns 45 degrees left
+# at 28 s (10.5 s on the arc) and 31 s later 45 degrees right again, on an
+# 80 m radius, over 120 s.
+#
+# The turn radius: every offset is in the course frame of the follower's
+# own leader, so a second-row follower's point swings with the course of a
+# first-row follower, and that course swings against each turn by about
+# atan(18 / (R -/+ 12)) at its entry and back at its exit (a follower 18 m
+# behind its leader flies round the same centre). With R = 40 m (a turn
+# radius about the formation's 36 m depth) that is 19 to 33 degrees, 6 to
+# 11 m of the second row's point within 1 to 2 s, and the second row was
+# 4 to 10 m off for 10 s in every turn (with everything below, worst RMS
+# 2.61 m, v5, over the 120 s); R = 80 m takes it to 11 to 15 degrees
+# (1.62 m).
 #
 # Geometry: a follower whose line of sight to its leader passes near
 # vehicle 1 sees the two merge (the range from a merged blob is 30 %
@@ -23,9 +35,16 @@
 # 0.3 m): the trackers trust the range from area less (size_sigma_px 2;
 # vehicle 5 sees vehicle 3 nearly edge-on, 3) and the leader's
 # acceleration less (accel_sigma 1.5), a blob no table entry matches gives
-# a bearing only (range_from_width: false), and the formation's heading
-# tracker averages over 1 s and turns at most 20 deg/s (vehicle 1 turns
-# at 9 deg/s).
+# a bearing only (range_from_width: false), and the first row's heading
+# tracker averages over 1 s and turns at most 20 deg/s (vehicle 1 turns at
+# 4.3 deg/s). Nobody keys on the second row, so it may pass more noise for
+# less lag: its trackers take accel_sigma 3 and its heading trackers 0.5 s
+# and 34 deg/s (the course it follows turns at up to 15 deg/s, and with
+# 1 s, 20 deg/s and accel_sigma 1.5 the frame lagged it by 6 to 20
+# degrees: first turn at R = 40 m, worst RMS 2.50 -> 2.30 m, v4 2.32 ->
+# 1.69 m). Every follower flies nose along its own course (beside its
+# leader's track: control/formation_controller.h, YawMode), so the second
+# row sees its leader's nose turn with the course it estimates.
 # Keys: docs/scenarios.md.
 name: six_vehicle_topology
 description: the paper's Fig. 1 topology (2,3 follow 1; 4 follows 2; 5,6 follow 3) from cameras alone, 120 s, two turns
@@ -42,7 +61,7 @@ vehicles:
     start: {position: [0, 0, 36], yaw_deg: 0}
     livery: [1.0, 0.35, 0.0]
     airframe: {class: octo_1000, size_m: 2.0}
-    autopilot: {turn_radius_m: 40}
+    autopilot: {turn_radius_m: 80}   # see above
     path:
       - {position: [200, 0, 36], speed: 6}
       - {position: [380, 180, 36], speed: 6}
@@ -113,7 +132,7 @@ cameras:
       pose: zernike_lut
       db: 2
       identification: {range_from_width: false}
-      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
+      tracker: {leader_span_m: 2.0, accel_sigma: 3.0, size_sigma_px: 2.0}
   - name: nose
     vehicle: v5
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -128,7 +147,7 @@ cameras:
       pose: zernike_lut
       db: 2
       identification: {range_from_width: false}
-      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 3.0}
+      tracker: {leader_span_m: 2.0, accel_sigma: 3.0, size_sigma_px: 3.0}
   - name: nose
     vehicle: v6
     mount: {position: [1.2, 0, 0], rpy_deg: [0, 3, 0]}   # ahead of its own 2 m airframe
@@ -143,7 +162,7 @@ cameras:
       pose: zernike_lut
       db: 2
       identification: {range_from_width: false}
-      tracker: {leader_span_m: 2.0, accel_sigma: 1.5, size_sigma_px: 2.0}
+      tracker: {leader_span_m: 2.0, accel_sigma: 3.0, size_sigma_px: 2.0}
 
 controllers:
   - {type: formation, vehicle: v2, camera: nose, offset: [-18, 12, -3],
@@ -153,13 +172,13 @@ controllers:
      gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
   - {type: formation, vehicle: v4, camera: nose, offset: [-18, -6, -3],
-     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
+     gains: {heading_rate_tau_s: 0.5, max_heading_rate: 0.6},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
   - {type: formation, vehicle: v5, camera: nose, offset: [-18, 12, -6],
-     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
+     gains: {heading_rate_tau_s: 0.5, max_heading_rate: 0.6},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
   - {type: formation, vehicle: v6, camera: nose, offset: [-18, 6, -3],
-     gains: {heading_rate_tau_s: 1.0, max_heading_rate: 0.35},
+     gains: {heading_rate_tau_s: 0.5, max_heading_rate: 0.6},
      gimbal: {max_rate_deg_s: 60, pan_limit_deg: 90, tilt_limit_deg: 45}}
 
 expectations:

@@ -135,6 +135,19 @@ Vec3 TurningDisplacement(const Vec3& v, double omega, double t) {
   return Vec3(s * v.x() - c * v.y(), c * v.x() + s * v.y(), v.z() * t);
 }
 
+// Nose of a follower with a gimbal (YawMode::kLeaderHeading; the header
+// says why): its own course beside its leader's track, psi straight behind
+// it or below heading_rate_min_speed. The formation heading and the course
+// differ by the kinematic swing of the offset in a turn, up to 30 degrees.
+constexpr double kBesideTrack_m = 1.0;
+
+double GimballedYaw(const FormationOptions& o, const VehicleState& ego, double heading) {
+  const Vec2 v_own = ego.v_world.head<2>();
+  const bool beside = std::abs(o.offset_leader_frame.y()) >= kBesideTrack_m;
+  if (beside && v_own.norm() >= o.heading_rate_min_speed) return std::atan2(v_own.y(), v_own.x());
+  return WrapAngle(heading);
+}
+
 }  // namespace
 
 const char* FormationModeName(FormationMode m) {
@@ -202,7 +215,7 @@ VelocityCommand ComputeFormation(const FormationOptions& options, const Formatio
   // meaningful bearing, keep the previous yaw.
   const Vec3 to_leader = p_leader - input.ego.p_world;
   if (input.yaw == YawMode::kLeaderHeading) {
-    cmd.yaw_rad = WrapAngle(heading);
+    cmd.yaw_rad = GimballedYaw(options, input.ego, heading);
   } else if (to_leader.head<2>().norm() > 0.5) {
     cmd.yaw_rad = std::atan2(to_leader.y(), to_leader.x());
   } else {

@@ -19,7 +19,8 @@ void TurnDetector::Add(double t, double true_yaw, double est_heading, bool est_v
     est_started_ = true;
   }
   window_.push_back({t, true_unwrapped_, est_unwrapped_, est_valid});
-  while (window_.front().t < t - kSteady_s) window_.pop_front();
+  // The sample exactly kSteady_s back stays (to rounding), as the check below.
+  while (window_.front().t < t - kSteady_s - 1e-9) window_.pop_front();
   double lo = window_.front().yaw, hi = lo;
   for (const Sample& w : window_) {
     lo = std::min(lo, w.yaw);

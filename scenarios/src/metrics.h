@@ -21,7 +21,11 @@ namespace uavtb::scenarios {
 class TurnDetector {
  public:
   static constexpr double kThresholdDeg = 6.0;
-  static constexpr double kSteadyBandDeg = 1.0;
+  // 2 degrees: a leader that flies nose along its own course (a first-row
+  // follower of six_vehicle_topology) wanders 1 to 2 degrees over 2 s on a
+  // straight leg, and with a 1 degree band its first turn was never armed,
+  // so never measured.
+  static constexpr double kSteadyBandDeg = 2.0;
   static constexpr double kSteady_s = 2.0;
 
   void Add(double t_s, double true_yaw_rad, double est_heading_rad, bool est_valid);

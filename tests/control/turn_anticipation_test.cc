@@ -72,7 +72,7 @@ TEST(TurnAnticipationTest, AgedEstimateOfATurningLeaderIsCarriedAlongItsArc) {
   EXPECT_LT((cmd.v_world - (turn.Velocity(now) + (opt.kff + opt.kd) * v_swing)).norm(), 0.05);
 }
 
-TEST(TurnAnticipationTest, WithAGimbalTheNoseKeepsTheLeaderHeading) {
+TEST(TurnAnticipationTest, WithAGimbalTheNoseKeepsTheLeaderHeadingWhenSlow) {
   const Turn turn;
   FormationOptions opt;
   opt.offset_leader_frame = Vec3(-18, 12, -3);  // behind and to the left
@@ -83,7 +83,33 @@ TEST(TurnAnticipationTest, WithAGimbalTheNoseKeepsTheLeaderHeading) {
   EXPECT_NEAR(ComputeFormation(opt, in, state, 0.02).yaw_rad,
               std::atan2(-12, 18), 1e-9);  // facing the leader
   in.yaw = YawMode::kLeaderHeading;
+  // Hovering (below heading_rate_min_speed): no course to fly along.
   EXPECT_NEAR(ComputeFormation(opt, in, state, 0.02).yaw_rad, 0.0, 1e-9);
+}
+
+// With a gimbal, a follower beside its leader's track points its nose along
+// its own course (whoever follows it keys on that course and sees this
+// body), one straight behind along the formation heading.
+TEST(TurnAnticipationTest, WithAGimbalAFollowerBesideTheTrackFliesNoseAlongItsCourse) {
+  const Turn turn;
+  FormationInput in;
+  in.yaw = YawMode::kLeaderHeading;
+  in.leader = EstimateAt(turn, 0);  // heading 0
+  // Swinging against the leader's turn, as a follower behind it does.
+  const double course = -0.4;
+  in.ego.v_world = 5.0 * Vec3(std::cos(course), std::sin(course), 0);
+  for (const double lateral_m : {12.0, -6.0}) {
+    FormationOptions opt;
+    opt.offset_leader_frame = Vec3(-18, lateral_m, -3);
+    in.ego.p_world = turn.Position(0) + opt.offset_leader_frame;
+    FormationState state;
+    EXPECT_NEAR(ComputeFormation(opt, in, state, 0.02).yaw_rad, course, 1e-9) << lateral_m;
+  }
+  FormationOptions behind;
+  behind.offset_leader_frame = Vec3(-20, 0, -3);
+  in.ego.p_world = turn.Position(0) + behind.offset_leader_frame;
+  FormationState state;
+  EXPECT_NEAR(ComputeFormation(behind, in, state, 0.02).yaw_rad, 0.0, 1e-9);
 }
 
 }  // namespace

@@ -41,10 +41,22 @@ TEST(TurnMetricTest, AnUnseenTurnCountsItsWholeDurationAndNoTurnIsNaN) {
     frozen.AddHeading(t, Yaw(t), Yaw(0), true);
     steady.AddHeading(t, 0.0, 0.0, true);
   }
-  // The yaw passes 6 deg at 10.75 s and has stayed within 1 deg for 2 s
-  // from 16.875 s: the whole 6.125 s counts.
-  EXPECT_NEAR(DelayOf(frozen), 6.125, 0.03);
+  // The yaw passes 6 deg at 10.75 s and has stayed within 2 deg for 2 s
+  // from 16.75 s: the whole 6.0 s counts.
+  EXPECT_NEAR(DelayOf(frozen), 6.0, 0.03);
   EXPECT_TRUE(std::isnan(DelayOf(steady)));
+}
+
+TEST(TurnMetricTest, ALeaderWanderingADegreeEachWayStillHasItsTurnMeasured) {
+  // +-0.8 deg at 0.7 Hz on the straight legs (a nose along a noisy course):
+  // the band of 2 deg arms the detector before the turn.
+  MetricsAccumulator m(0);
+  for (int k = 0; k <= 50 * 19; ++k) {
+    const double t = k / 50.0;
+    const double wobble = DegToRad(0.8) * std::sin(2 * 3.14159265358979 * 0.7 * t);
+    m.AddHeading(t, WrapAngle(Yaw(t) + wobble), Yaw(t - 0.5), true);
+  }
+  EXPECT_NEAR(DelayOf(m), 0.5, 0.15);
 }
 
 TEST(TurnMetricTest, FollowersWhoseLeaderNeverTurnedLeaveTheDelayToTheOthers) {

@@ -15,7 +15,9 @@
 //   de/dt = v_des - v_follower (from filtered estimates and the ego velocity,
 //           never a difference of the noisy position estimate)
 //   yaw_cmd = bearing from follower to the estimated leader (keeps it in view),
-//             or the leader's heading psi (YawMode::kLeaderHeading)
+//             or with a gimbal (YawMode::kLeaderHeading) the follower's own
+//             course beside its leader's track, the leader's heading psi
+//             straight behind it
 //
 // The omega term matters with a long trailing offset: at 20 m, a leader
 // turning at 15 deg/s moves the desired point sideways at 5 m/s, which the
@@ -64,13 +66,21 @@ enum class FormationMode { kFollowing, kCoasting, kLostHold, kLostHover };
 const char* FormationModeName(FormationMode m);
 
 // Where the follower points its nose: at the leader, which keeps it in a
-// fixed forward camera; or along the leader's heading psi (filtered, as
-// the offset's frame), flying the formation's heading, when a gimbal keeps
-// the camera on the leader (a follower that faces its leader flies crabbed
-// beside a lateral offset, and whoever follows it sees it turned). The
-// follower's own course is no better: in a turn a follower behind its
-// leader first swings against the turn, and a nose along that course swung 30 to
-// 60 degrees each way and lost the leader (leader_radio_vision).
+// fixed forward camera; or, when a gimbal keeps the camera on the leader
+// (YawMode::kLeaderHeading), along the follower's own course (its ego
+// velocity, at least heading_rate_min_speed) when it flies beside its
+// leader's track (|offset y| >= 1 m), and along the leader's heading psi
+// (filtered, as the offset's frame) straight behind it or slower.
+// A follower that faces its leader flies crabbed beside a lateral offset,
+// and whoever follows it sees it turned; one whose nose keeps the
+// formation heading turns its nose 2 to 4 s before its course, which in a
+// turn first swings against it, and a follower of it keys on that course:
+// it sees the nose turn long before the course it estimates does
+// (six_vehicle_topology with a 40 m turn radius, turn_detection_delay_s
+// 4.20 s; 0.84 s with the nose along the course). Straight behind its
+// leader a nose along the course swung 30 to 60 degrees each way in every
+// turn and lost the leader (leader_radio_vision, max error 232 m), so
+// there it keeps psi.
 enum class YawMode { kFaceLeader, kLeaderHeading };
 
 struct FormationInput {
