@@ -56,7 +56,8 @@ endif()
 # The leader pipeline's DM642 kernels (dm642/leader_kernels.h) adapt OpenCV
 # images to the kernels: host code on top of uavtb_perception.
 add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc src/dm642/timing_model.cc
-                                    src/dm642/leader_kernels.cc)
+                                    src/dm642/leader_kernels.cc src/dm642/leader_mean_shift.cc
+                                    src/dm642/leader_pose_table.cc)
 target_include_directories(uavtb_dm642_host PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 uavtb_core uavtb_perception
                                        PRIVATE opencv_imgproc uavtb_warnings)
