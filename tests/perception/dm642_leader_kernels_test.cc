@@ -66,12 +66,14 @@ TEST(Dm642LeaderKernels, BlobsHaveTheFloatMasksAndTheirAreasWithinTheWeightsRoun
   const auto& flt = *FloatLeaderKernels();
   int compared = 0;
   double worst_area = 0, worst_centroid = 0;
-  for (const double scale : {0.4, 1.0, 2.3}) {
+  int widest = 0;
+  for (const double scale : {0.4, 1.0, 2.3, 6.5}) {  // 6.5: a blob beyond 256 px
     for (const testing::Shape shape : {testing::Shape::kHexa, testing::Shape::kTee}) {
       for (const double dx : {0.0, 0.37, 0.81}) {
         const cv::Mat frame = Grey(scene.Frame({0, 0}, kCentre + cv::Point2d(dx, 0.2), scale, shape));
         // Two windows: one around the leader, one that cuts it (edge blobs are left out).
-        for (const cv::Rect window : {cv::Rect(200, 140, 240, 200), cv::Rect(321, 150, 150, 150)}) {
+        for (const cv::Rect window : {cv::Rect(200, 140, 240, 200), cv::Rect(321, 150, 150, 150),
+                                      cv::Rect(4, 4, 632, 472)}) {
           const auto a = flt.Blobs(frame(window), sky(window), window.tl(), o);
           const auto b = fixed.Blobs(frame(window), sky(window), window.tl(), o);
           ASSERT_EQ(a.size(), b.size()) << "scale " << scale << " dx " << dx;
@@ -87,6 +89,7 @@ TEST(Dm642LeaderKernels, BlobsHaveTheFloatMasksAndTheirAreasWithinTheWeightsRoun
             const double d_c = (a[k].centroid_px - b[k].centroid_px).norm();
             EXPECT_LE(d_c, 0.01);
             worst_area = std::max(worst_area, d_area / a[k].area_px);
+            widest = std::max(widest, a[k].box.width);
             worst_centroid = std::max(worst_centroid, d_c);
             ++compared;
           }
@@ -94,10 +97,11 @@ TEST(Dm642LeaderKernels, BlobsHaveTheFloatMasksAndTheirAreasWithinTheWeightsRoun
       }
     }
   }
-  EXPECT_GE(compared, 18);
+  EXPECT_GE(compared, 40);
+  EXPECT_GT(widest, 256);  // beyond the moments' domain: the coverage kernel takes it
   // Measured: area 9.4e-4 relative (the smallest blob), centroid 2.5e-3 px.
-  std::printf("compared %d blobs: worst area %.2e (relative), centroid %.2e px\n", compared,
-              worst_area, worst_centroid);
+  std::printf("compared %d blobs (up to %d px wide): worst area %.2e (relative), centroid %.2e px\n",
+              compared, widest, worst_area, worst_centroid);
 }
 
 TEST(Dm642LeaderKernels, ComponentsEqualOpenCvsOnAWindowOfAMask) {

@@ -32,7 +32,7 @@ static void Binary3x3(const dm642_u8* DM642_RESTRICT src, int32_t stride, int32_
 }
 
 /* round(256 s / area) by a quotient and remainder split (256 s may pass
- * 2^39: s < 2^32): two run-time divisions. */
+ * 2^39: s < 2^38): two run-time divisions. */
 static int32_t CentroidQ8(dm642_l40 s, int32_t area) {
   const dm642_l40 q = s / area, r = s - q * area;
   return (int32_t)(q * 256 + dm642_round_div(r * 256, area));
@@ -53,7 +53,7 @@ int32_t dm642_blob_coverage(const dm642_u8* DM642_RESTRICT diff,
   out->area_q8 = out->cx_q8 = out->cy_q8 = 0;
   out->x0 = out->y0 = 0;
   out->x1 = out->y1 = -1;
-  if (width < 1 || height < 1 || width > 256 || height > 256) return DM642_ERR_DOMAIN;
+  if (width < 1 || height < 1 || width > 1024 || height > 1024) return DM642_ERR_DOMAIN;
   Binary3x3(member, stride, width, height, 0, grown);
   Binary3x3(member, stride, width, height, 1, interior);
   /* contrast: 5 x 5 max of diff over member pixels, as a row pass then a

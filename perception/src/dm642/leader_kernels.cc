@@ -100,7 +100,7 @@ LeaderSilhouette MakeBlob(const cv::Mat& diff, const Labelled& l,
   LeaderSilhouette blob;
   const cv::Rect roi =
       (group_box + cv::Size(6, 6) - cv::Point(3, 3)) & cv::Rect({}, diff.size());
-  if (roi.width > 256 || roi.height > 256) return blob;  // beyond the kernel's domain
+  if (roi.width > 1024 || roi.height > 1024) return blob;  // beyond dm642_blob_coverage's domain
   cv::Mat member(roi.size(), CV_8UC1, cv::Scalar(0));
   std::vector<bool> in_group(l.boxes.size(), false);
   for (const int c : group) in_group[c] = true;
@@ -131,6 +131,7 @@ std::vector<LeaderSilhouette> ExtractBlobs(const cv::Mat& window_grey,
                                            const cv::Mat& window_background, cv::Point origin,
                                            const LeaderBlobOptions& o) {
   const cv::Size size = window_grey.size();
+  if (size.empty()) return {};
   cv::Mat diff(size, CV_8UC1), mask(size, CV_8UC1);
   for (int y = 0; y < size.height; ++y) {
     dm642_abs_difference(window_grey.ptr<uint8_t>(y), window_background.ptr<uint8_t>(y),

@@ -41,8 +41,10 @@ typedef struct dm642_coverage {
 
 /* width x height region, rows `stride` bytes apart for all three planes
  * (half included, written 255 / 0 everywhere in the region); width, height
- * in 1..256; `reciprocal` from dm642_reciprocal_table_q16; `scratch` holds
- * 3 width height bytes. 0, or DM642_ERR_DOMAIN for a size outside 1..256. */
+ * in 1..1024 (the area in Q8 then stays below 2^28 and its first moments
+ * below 2^38); `reciprocal` from dm642_reciprocal_table_q16; `scratch`
+ * holds 3 width height bytes. 0, or DM642_ERR_DOMAIN for a size outside
+ * 1..1024. */
 int32_t dm642_blob_coverage(const dm642_u8* DM642_RESTRICT diff,
                             const dm642_u8* DM642_RESTRICT member, int32_t stride, int32_t width,
                             int32_t height, const uint32_t* DM642_RESTRICT reciprocal,
