@@ -57,6 +57,18 @@ using Blob = LeaderSilhouette;
 std::vector<Blob> ExtractBlobs(const cv::Mat& window_grey, const cv::Mat& window_background,
                                cv::Point origin, const BlobOptions& options);
 
+// The merge groups of blob extraction, over components given as (area,
+// box): largest first, each seed with every component within merge_gap_px
+// of the group's box (transitively), components reaching the window's edge
+// left out. `members` index `components`; `area` is their pixel count.
+struct ComponentGroup {
+  std::vector<int> members;
+  cv::Rect box;
+  int area = 0;
+};
+std::vector<ComponentGroup> GroupComponents(
+    const std::vector<std::pair<int, cv::Rect>>& components, cv::Size window, int merge_gap_px);
+
 // The float kernels' components (LeaderKernels::Components).
 std::vector<std::pair<int, cv::Rect>> ComponentBoxes(const cv::Mat& mask);
 

@@ -125,42 +125,53 @@ std::vector<Blob> ExtractBlobs(const cv::Mat& window_grey, const cv::Mat& window
   }
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  auto box_of = [&](int c) {
-    return cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
-                    stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT));
-  };
-  std::vector<int> order(std::max(n - 1, 0));
-  std::iota(order.begin(), order.end(), 1);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return stats.at<int>(a, cv::CC_STAT_AREA) > stats.at<int>(b, cv::CC_STAT_AREA);
-  });
-  std::vector<bool> used(n, false);
-  for (int c = 1; c < n; ++c) used[c] = TouchesEdge(box_of(c), window_grey.size());
+  std::vector<std::pair<int, cv::Rect>> components;  // label c + 1 at index c
+  for (int c = 1; c < n; ++c) {
+    components.push_back(
+        {stats.at<int>(c, cv::CC_STAT_AREA),
+         cv::Rect(stats.at<int>(c, cv::CC_STAT_LEFT), stats.at<int>(c, cv::CC_STAT_TOP),
+                  stats.at<int>(c, cv::CC_STAT_WIDTH), stats.at<int>(c, cv::CC_STAT_HEIGHT))});
+  }
   std::vector<Blob> blobs;
-  const cv::Size gap(2 * o.merge_gap_px, 2 * o.merge_gap_px);
-  const cv::Point gap_tl(o.merge_gap_px, o.merge_gap_px);
-  for (const int seed : order) {
-    if (used[seed]) continue;
-    used[seed] = true;
-    std::vector<int> group = {seed};
-    cv::Rect box = box_of(seed);
-    int area = stats.at<int>(seed, cv::CC_STAT_AREA);
-    for (bool grew = true; grew;) {
-      grew = false;
-      for (const int c : order) {
-        if (used[c] || ((box + gap - gap_tl) & box_of(c)).empty()) continue;
-        used[c] = true;
-        group.push_back(c);
-        box |= box_of(c);
-        area += stats.at<int>(c, cv::CC_STAT_AREA);
-        grew = true;
-      }
-    }
-    if (area < o.min_area_px) continue;
-    Blob blob = MakeBlob(diff, labels, group, box, origin);
+  for (ComponentGroup& g : GroupComponents(components, window_grey.size(), o.merge_gap_px)) {
+    if (g.area < o.min_area_px) continue;
+    for (int& m : g.members) ++m;  // to labels
+    Blob blob = MakeBlob(diff, labels, g.members, g.box, origin);
     if (!blob.mask.empty() && blob.area_px >= o.min_area_px) blobs.push_back(std::move(blob));
   }
   return blobs;
+}
+
+std::vector<ComponentGroup> GroupComponents(
+    const std::vector<std::pair<int, cv::Rect>>& components, cv::Size window, int merge_gap_px) {
+  const int n = static_cast<int>(components.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return components[a].first > components[b].first; });
+  std::vector<bool> used(n, false);
+  for (int c = 0; c < n; ++c) used[c] = TouchesEdge(components[c].second, window);
+  std::vector<ComponentGroup> groups;
+  const cv::Size gap(2 * merge_gap_px, 2 * merge_gap_px);
+  const cv::Point gap_tl(merge_gap_px, merge_gap_px);
+  for (const int seed : order) {
+    if (used[seed]) continue;
+    used[seed] = true;
+    ComponentGroup g{{seed}, components[seed].second, components[seed].first};
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const int c : order) {
+        if (used[c] || ((g.box + gap - gap_tl) & components[c].second).empty()) continue;
+        used[c] = true;
+        g.members.push_back(c);
+        g.box |= components[c].second;
+        g.area += components[c].first;
+        grew = true;
+      }
+    }
+    groups.push_back(std::move(g));
+  }
+  return groups;
 }
 
 std::vector<std::pair<int, cv::Rect>> ComponentBoxes(const cv::Mat& mask) {

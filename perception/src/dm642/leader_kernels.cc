@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "bgsub/ego_warp.h"
+#include "leader_moments_pipeline_internal.h"
 #include "uavtb/perception/dm642/bgsub.h"
 #include "uavtb/perception/dm642/components.h"
 #include "uavtb/perception/dm642/coverage.h"
@@ -79,10 +79,6 @@ Labelled Label(const Packed& p) {
 
 cv::Rect RectOf(const dm642_box& b) { return {b.x, b.y, b.width, b.height}; }
 
-bool TouchesEdge(const cv::Rect& r, cv::Size window) {
-  return r.x <= 0 || r.y <= 0 || r.x + r.width >= window.width || r.y + r.height >= window.height;
-}
-
 const std::array<uint32_t, 256>& Reciprocals() {
   static const std::array<uint32_t, 256> table = [] {
     std::array<uint32_t, 256> t{};
@@ -147,35 +143,13 @@ std::vector<LeaderSilhouette> ExtractBlobs(const cv::Mat& window_grey,
     Steps(packed, r, true, scratch);
   }
   const Labelled l = Label(packed);
-  const int n = static_cast<int>(l.boxes.size());
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return l.boxes[a].area > l.boxes[b].area; });
-  std::vector<bool> used(n, false);
-  for (int c = 0; c < n; ++c) used[c] = TouchesEdge(RectOf(l.boxes[c]), size);
+  std::vector<std::pair<int, cv::Rect>> components;
+  for (const dm642_box& b : l.boxes) components.push_back({b.area, RectOf(b)});
   std::vector<LeaderSilhouette> blobs;
-  const cv::Size gap(2 * o.merge_gap_px, 2 * o.merge_gap_px);
-  const cv::Point gap_tl(o.merge_gap_px, o.merge_gap_px);
-  for (const int seed : order) {
-    if (used[seed]) continue;
-    used[seed] = true;
-    std::vector<int> group = {seed};
-    cv::Rect box = RectOf(l.boxes[seed]);
-    int area = l.boxes[seed].area;
-    for (bool grew = true; grew;) {
-      grew = false;
-      for (const int c : order) {
-        if (used[c] || ((box + gap - gap_tl) & RectOf(l.boxes[c])).empty()) continue;
-        used[c] = true;
-        group.push_back(c);
-        box |= RectOf(l.boxes[c]);
-        area += l.boxes[c].area;
-        grew = true;
-      }
-    }
-    if (area < o.min_area_px) continue;
-    LeaderSilhouette blob = MakeBlob(diff, l, group, box, origin);
+  for (const internal::ComponentGroup& g :
+       internal::GroupComponents(components, size, o.merge_gap_px)) {
+    if (g.area < o.min_area_px) continue;
+    LeaderSilhouette blob = MakeBlob(diff, l, g.members, g.box, origin);
     if (!blob.mask.empty() && blob.area_px >= o.min_area_px) blobs.push_back(std::move(blob));
   }
   return blobs;
