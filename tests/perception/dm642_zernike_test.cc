@@ -3,6 +3,7 @@
 // rendered leader silhouettes: within 2e-3 absolute.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -87,8 +88,43 @@ TEST_F(Dm642Zernike, ErrorsLeaveZeros) {
   one.at<uint8_t>(4, 4) = 255;
   EXPECT_EQ(dm642_zernike_magnitudes_q15(one.ptr(), 10, 10, 10, tables_.get(), grid_.data(), q15),
             DM642_ERR_NO_EXTENT);
-  EXPECT_EQ(dm642_zernike_magnitudes_q15(empty.ptr(), 10, 300, 1, tables_.get(), grid_.data(), q15),
+  EXPECT_EQ(dm642_zernike_magnitudes_q15(empty.ptr(), 10, 1100, 1, tables_.get(), grid_.data(), q15),
             DM642_ERR_DOMAIN);
+  // Beyond 2^19 set pixels (a 1000 x 1000 square): out of the wide path's domain.
+  const cv::Mat full(1000, 1000, CV_8UC1, cv::Scalar(255));
+  EXPECT_EQ(dm642_zernike_magnitudes_q15(full.ptr(), 1000, 1000, 1000, tables_.get(), grid_.data(),
+                                         q15),
+            DM642_ERR_DOMAIN);
+  EXPECT_EQ(q15[0], 0);
+}
+
+// Regions beyond 256 px a side take the second-order pass (WideDisk): as
+// close to float as the narrow path on 400 to 700 px silhouettes, and equal
+// to the narrow path, to a few LSB, on a silhouette both can measure.
+TEST_F(Dm642Zernike, WideRegionsNeedNoDecimation) {
+  double worst = 0;
+  for (double yaw : {0.0, 45.0, 120.0}) {
+    for (double px_per_unit : {260.0, 420.0}) {
+      const cv::Mat mask = test::ProjectAirframe({15, yaw, -20}, 720, px_per_unit);
+      const double d = WorstDifference(mask);
+      EXPECT_LE(d, 2e-3) << "yaw " << yaw << " px/unit " << px_per_unit;
+      worst = std::max(worst, d);
+    }
+  }
+  worst = std::max(worst, WorstDifference(test::DrawShape(test::Shape::kAirliner, 800, 600)));
+  std::printf("dm642 Zernike, wide regions: worst |fixed - float| = %.2e\n", worst);
+  // One silhouette, narrow (200 x 200 region) and wide (the same in 300 x 300).
+  const cv::Mat narrow = test::ProjectAirframe({10, 30, 10}, 200, 110);
+  cv::Mat wide = cv::Mat::zeros(300, 300, CV_8UC1);
+  narrow.copyTo(wide(cv::Rect(37, 61, 200, 200)));
+  int32_t a[DM642_ZERNIKE_MOMENTS], b[DM642_ZERNIKE_MOMENTS];
+  ASSERT_EQ(dm642_zernike_magnitudes_q15(narrow.ptr(), 200, 200, 200, tables_.get(), grid_.data(), a),
+            0);
+  ASSERT_EQ(dm642_zernike_magnitudes_q15(wide.ptr(), 300, 300, 300, tables_.get(), grid_.data(), b),
+            0);
+  int32_t lsb = 0;
+  for (int j = 0; j < DM642_ZERNIKE_MOMENTS; ++j) lsb = std::max(lsb, std::abs(a[j] - b[j]));
+  EXPECT_LE(lsb, 4);
 }
 
 }  // namespace

@@ -35,9 +35,24 @@ struct Measured {
   int32_t area = 0;
 };
 
-// The silhouette's box, decimated into the moments' 256 x 256 domain when
-// larger (the magnitudes and the tilt are scale invariant; the area stays
-// the full-resolution one). nullopt: no mask, nothing set, no extent.
+// The silhouette's box: |Z_nl| of it whole (the Zernike kernel takes up to
+// 1024 px a side), the tilt from it decimated into the order-2 moments'
+// 256 x 256 domain when larger (dm642_decimate_mask; a tilt is scale
+// invariant), the area at full resolution. Boxes beyond 1024 px are
+// decimated for the magnitudes too. nullopt: no mask, nothing set, no
+// extent.
+cv::Mat Decimated(const cv::Mat& roi, int max_side) {
+  const int factor = (std::max(roi.cols, roi.rows) + max_side - 1) / max_side;
+  if (factor <= 1) return roi;
+  cv::Mat out(roi.rows / factor, roi.cols / factor, CV_8UC1);
+  if (out.empty() || dm642_decimate_mask(roi.data, static_cast<int32_t>(roi.step), roi.cols,
+                                         roi.rows, factor, out.data,
+                                         static_cast<int32_t>(out.step)) != 0) {
+    return {};
+  }
+  return out;
+}
+
 std::optional<Measured> Measure(const cv::Mat& mask) {
   if (mask.empty() || mask.type() != CV_8UC1) return std::nullopt;
   const cv::Rect box = cv::boundingRect(mask);
@@ -45,27 +60,20 @@ std::optional<Measured> Measure(const cv::Mat& mask) {
   const cv::Mat roi = mask(box);
   Measured m;
   m.area = cv::countNonZero(roi);
-  const int factor =
-      (std::max(box.width, box.height) + DM642_MAX_SIDE_BINARY - 1) / DM642_MAX_SIDE_BINARY;
-  cv::Mat region = roi;
-  if (factor > 1) {
-    region.create(box.height / factor, box.width / factor, CV_8UC1);
-    if (region.empty() ||
-        dm642_decimate_mask(roi.data, static_cast<int32_t>(roi.step), roi.cols, roi.rows, factor,
-                            region.data, static_cast<int32_t>(region.step)) != 0) {
-      return std::nullopt;
-    }
-  }
+  const cv::Mat small = Decimated(roi, DM642_MAX_SIDE_BINARY);
+  const cv::Mat zernike = Decimated(roi, DM642_ZERNIKE_MAX_SIDE);
+  if (small.empty() || zernike.empty()) return std::nullopt;
   dm642_raw_moments raw;
-  if (dm642_raw_moments_u8(region.data, static_cast<int32_t>(region.step), region.cols,
-                           region.rows, DM642_WEIGHT_BINARY, &raw) != 0 ||
+  if (dm642_raw_moments_u8(small.data, static_cast<int32_t>(small.step), small.cols, small.rows,
+                           DM642_WEIGHT_BINARY, &raw) != 0 ||
       dm642_central_moments_from_raw(&raw, &m.central) != 0 ||
       m.central.mu20 + m.central.mu02 <= 0) {
     return std::nullopt;
   }
   std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
-  if (dm642_zernike_magnitudes_q15(region.data, static_cast<int32_t>(region.step), region.cols,
-                                   region.rows, &ZernikeTables(), grid.data(), m.z.data()) != 0) {
+  if (dm642_zernike_magnitudes_q15(zernike.data, static_cast<int32_t>(zernike.step), zernike.cols,
+                                   zernike.rows, &ZernikeTables(), grid.data(),
+                                   m.z.data()) != 0) {
     return std::nullopt;
   }
   return m;

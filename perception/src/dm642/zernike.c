@@ -32,6 +32,63 @@ static int32_t MakeDisk(const dm642_central_moments* c, int32_t m00, Disk* disk)
   return 0;
 }
 
+/* The disk of a region beyond the order-3 moments' 256 x 256 domain: only
+ * m00, the centroid and mu20 + mu02 are needed. Pass 1 sums m00, m10, m01
+ * (int32: below 2^19 x 1023); the centroid in Q16 by q/r splits. Pass 2
+ * sums (x - cx)^2 and (y - cy)^2 about the rounded centroid separately
+ * (each below H W^3 / 3 <= 3.7e11 < 2^39 for W, H <= 1024); mu20 + mu02 =
+ * those minus m00 |centroid - (cx, cy)|^2 (parallel axes), the fractional
+ * part's product taken as (m00 d >> 16) d >> 16. DM642_ERR_DOMAIN when m00
+ * exceeds 2^19 or R^2 in Q20 would reach 2^39 (R >= 724 px). */
+static int32_t WideDisk(const dm642_u8* image, int32_t stride, int32_t width, int32_t height,
+                        dm642_central_moments* c, int32_t* m00_out) {
+  int32_t m00 = 0, m10 = 0, m01 = 0;
+  for (int32_t y = 0; y < height; ++y) {
+    const dm642_u8* row = image + y * stride;
+    int32_t count = 0, sx = 0;
+    for (int32_t x = 0; x < width; ++x) {
+      const int32_t on = row[x] != 0;
+      count += on;
+      sx += on * x;
+    }
+    m00 += count;
+    m10 += sx;
+    m01 += count * y;
+    if (m00 > (1 << 19)) return DM642_ERR_DOMAIN;
+  }
+  if (m00 == 0) return DM642_ERR_EMPTY;
+  c->xc_q16 = (m10 / m00) * 65536 + (int32_t)dm642_round_div((dm642_l40)(m10 % m00) * 65536, m00);
+  c->yc_q16 = (m01 / m00) * 65536 + (int32_t)dm642_round_div((dm642_l40)(m01 % m00) * 65536, m00);
+  const int32_t cx = (c->xc_q16 + 32768) >> 16, cy = (c->yc_q16 + 32768) >> 16;
+  dm642_l40 sxx = 0, syy = 0;
+  for (int32_t y = 0; y < height; ++y) {
+    const dm642_u8* row = image + y * stride;
+    const dm642_l40 dy2 = (dm642_l40)(y - cy) * (y - cy);
+    dm642_l40 row_xx = 0;
+    int32_t count = 0;
+    for (int32_t x = 0; x < width; ++x) {
+      if (row[x] == 0) continue;
+      row_xx += (dm642_l40)(x - cx) * (x - cx);
+      ++count;
+    }
+    sxx += row_xx;
+    syy += dy2 * count;
+  }
+  const dm642_l40 dx = c->xc_q16 - (dm642_l40)cx * 65536, dy = c->yc_q16 - (dm642_l40)cy * 65536;
+  const dm642_l40 shift = ((((dm642_l40)m00 * dx) >> 16) * dx >> 16) +
+                          ((((dm642_l40)m00 * dy) >> 16) * dy >> 16);
+  /* mu20 + mu02 as one sum; MakeDisk reads only the sum (and the centroid). */
+  c->mu20 = sxx - shift;
+  c->mu02 = syy;
+  c->mu11 = c->mu30 = c->mu21 = c->mu12 = c->mu03 = 0;
+  /* R^2 in Q20 = 100 (floor(spread / m00) + 1) 2^16 at most (MakeDisk) must
+   * stay below 2^39: floor(spread / m00) below 83885 (spread itself is below
+   * m00 2^19 <= 2^38: every pixel within 724 px of the centroid). */
+  if ((c->mu20 + c->mu02) / m00 >= 83884) return DM642_ERR_DOMAIN;
+  *m00_out = m00;
+  return 0;
+}
+
 /* Grid position 32 d / R + 31.5 in Q16 from a Q11 offset d (|d| <= R):
  * the Q33 product stays below 2^38. */
 static int32_t GridPos(const Disk* disk, int32_t d_q11) {
@@ -140,13 +197,23 @@ int32_t dm642_zernike_magnitudes_q15(const dm642_u8* DM642_RESTRICT image, int32
   dm642_raw_moments raw;
   dm642_central_moments central;
   Disk disk;
-  int32_t status = dm642_raw_moments_u8(image, stride, width, height, DM642_WEIGHT_BINARY, &raw);
-  if (status == 0) status = dm642_central_moments_from_raw(&raw, &central);
-  if (status == 0) status = MakeDisk(&central, raw.m00, &disk);
+  int32_t m00 = 0, status;
+  if (width < 0 || height < 0 || width > DM642_ZERNIKE_MAX_SIDE ||
+      height > DM642_ZERNIKE_MAX_SIDE) {
+    return DM642_ERR_DOMAIN;
+  }
+  if (width <= DM642_MAX_SIDE_BINARY && height <= DM642_MAX_SIDE_BINARY) {
+    status = dm642_raw_moments_u8(image, stride, width, height, DM642_WEIGHT_BINARY, &raw);
+    if (status == 0) status = dm642_central_moments_from_raw(&raw, &central);
+    m00 = raw.m00;
+  } else {
+    status = WideDisk(image, stride, width, height, &central, &m00);
+  }
+  if (status == 0) status = MakeDisk(&central, m00, &disk);
   if (status != 0) return status;
   Splat(image, stride, width, height, &disk, grid);
   /* m00 < 2^bitlen(m00), so the whole mass in Q(f) stays below 2^23. */
-  const int32_t f = 23 - dm642_bit_length40(raw.m00);
+  const int32_t f = 23 - dm642_bit_length40(m00);
   int32_t fold[4][kCells];
   Fold(grid, tables, f, fold);
   int32_t k;

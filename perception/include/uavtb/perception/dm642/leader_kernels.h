@@ -51,9 +51,11 @@ StatusOr<std::unique_ptr<MeanShiftTracker>> CreateDm642MeanShiftTracker(
 // to the first), the tilt by dm642_tilt_q30 and the scale by
 // dm642_scale_ratio_uq16 against the entry's m00 rounded to a pixel. The
 // entries are `table`'s, rounded to Q15 once (on the board a constant
-// image); adding entries to it is an error. A silhouette whose box exceeds the
-// moments' 256 x 256 is decimated into it first (dm642_decimate_mask; the
-// scale keeps the full-resolution area). Errors: a table that is not Zernike magnitudes of order <=
+// image); adding entries to it is an error. A silhouette's box beyond the
+// order-3 moments' 256 x 256 keeps its full resolution for the magnitudes
+// (the Zernike kernel's wide path, up to 1024 px) and is decimated into
+// 256 x 256 for the tilt (dm642_decimate_mask); the scale uses the
+// full-resolution area. Errors: a table that is not Zernike magnitudes of order <=
 // 12 with radius_scale 2.5 and grid_size 64 (the kernel's layout).
 StatusOr<std::shared_ptr<const PoseTable>> CreateDm642PoseTable(
     std::shared_ptr<const PoseTable> table);

@@ -30,7 +30,12 @@
  * folded sums on the stack (4 x 807 x 4 = 12,912 bytes) 189,082 bytes, 72 %.
  * Without the fold (3,228 cells) the tables alone would be 633 KB.
  *
- * Domain: a binary region within dm642_raw_moments_u8's (W, H <= 256).
+ * Domain: binary regions up to 256 x 256 through dm642_raw_moments_u8 and
+ * dm642_central_moments_from_raw (the path the golden vectors pin); larger
+ * ones, up to DM642_ZERNIKE_MAX_SIDE (1024) a side, at most 2^19 set pixels
+ * and R below 724 px, through a second-order pass of their own (zernike.c,
+ * WideDisk: only m00, the centroid and mu20 + mu02 are needed), so a
+ * silhouette of an 800 x 600 image needs no decimation.
  */
 #ifndef UAVTB_PERCEPTION_DM642_ZERNIKE_H_
 #define UAVTB_PERCEPTION_DM642_ZERNIKE_H_
@@ -46,6 +51,7 @@ extern "C" {
 #define DM642_ZERNIKE_GRID 64
 #define DM642_ZERNIKE_QUADRANT_CELLS 807 /* cells of one quadrant inside the disk */
 #define DM642_ERR_NO_EXTENT (-5)
+#define DM642_ZERNIKE_MAX_SIDE 1024
 
 /* Moment j is (n, l) in the order of ZernikeIndices(12): by n, then l. */
 typedef struct dm642_zernike_tables {
