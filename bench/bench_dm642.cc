@@ -18,11 +18,13 @@
 #include "uavtb/perception/dm642/bgsub.h"
 #include "uavtb/perception/dm642/components.h"
 #include "uavtb/perception/dm642/filters.h"
+#include "uavtb/perception/dm642/leader_kernels.h"
 #include "uavtb/perception/dm642/mean_shift.h"
 #include "uavtb/perception/dm642/moments.h"
 #include "uavtb/perception/dm642/morphology.h"
 #include "uavtb/perception/dm642/timing_model.h"
 #include "uavtb/perception/dm642/zernike.h"
+#include "uavtb/perception/leader_moments_pipeline.h"
 #include "uavtb/perception/moments/moments.h"
 #include "uavtb/perception/moments/zernike.h"
 #include "uavtb/perception/track/mean_shift_tracker.h"
@@ -233,6 +235,61 @@ void BM_Zernike_Float(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(basis->Magnitudes(box));
 }
 
+// The same on the silhouette scaled by 5 (about 500 x 300 px): the kernel's
+// wide path (regions beyond 256 px, dm642/zernike.h).
+cv::Mat WideBox() {
+  cv::Mat wide;
+  cv::resize(LeaderMask()(kLeaderBox), wide, cv::Size(), 5, 5, cv::INTER_NEAREST);
+  return wide;
+}
+
+void BM_ZernikeWide_Dm642(benchmark::State& state) {
+  const cv::Mat box = WideBox();
+  std::vector<dm642_zernike_tables> tables(1);
+  if (dm642_zernike_build_tables(tables.data()) != 0) {
+    state.SkipWithError("tables");
+    return;
+  }
+  std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
+  int32_t magnitudes[DM642_ZERNIKE_MOMENTS];
+  for (auto _ : state) {
+    if (dm642_zernike_magnitudes_q15(box.data, static_cast<int32_t>(box.step), box.cols, box.rows,
+                                     tables.data(), grid.data(), magnitudes) != 0) {
+      state.SkipWithError("domain");
+      return;
+    }
+    benchmark::DoNotOptimize(magnitudes[0]);
+  }
+}
+
+void BM_ZernikeWide_Float(benchmark::State& state) {
+  const cv::Mat box = WideBox();
+  perception::ZernikeOptions options;
+  options.max_order = DM642_ZERNIKE_MAX_ORDER;
+  options.grid_size = DM642_ZERNIKE_GRID;
+  const auto basis = perception::ZernikeBasis::Create(options);
+  for (auto _ : state) benchmark::DoNotOptimize(basis->Magnitudes(box));
+}
+
+// The leader pipeline's blob extraction in a 160 x 120 window around the
+// 100 x 60 object (|I - B|, threshold, closing, components, merge,
+// coverage): the dm642 kernels and the float ones (LeaderKernels::Blobs).
+void Blobs(benchmark::State& state, const perception::LeaderKernels& kernels) {
+  const cv::Mat background = Grey(700, 1), frame = Grey(200, 1);  // the object off / on
+  const cv::Rect window(170, 170, 160, 120);
+  const perception::LeaderBlobOptions o;
+  for (auto _ : state) {
+    const auto blobs = kernels.Blobs(frame(window), background(window), window.tl(), o);
+    if (blobs.empty()) {
+      state.SkipWithError("no blob");
+      return;
+    }
+    benchmark::DoNotOptimize(blobs.front().area_px);
+  }
+}
+void BM_Blobs_Dm642(benchmark::State& state) { Blobs(state, *perception::Dm642LeaderKernels()); }
+void BM_Blobs_Float(benchmark::State& state) { Blobs(state, *perception::FloatLeaderKernels()); }
+
 // One mean shift update per frame on grey frames whose 100 x 60 bright
 // object moves 6 px between them (the tracker's 16 bins, 10 iterations).
 void BM_MeanShift_Dm642(benchmark::State& state) {
@@ -364,6 +421,10 @@ BENCHMARK(BM_Moments_Dm642)->Apply(Configure);
 BENCHMARK(BM_Moments_Float)->ArgName("whole_frame")->Arg(0)->Arg(1)->Apply(Configure);
 BENCHMARK(BM_Zernike_Dm642)->Apply(Configure);
 BENCHMARK(BM_Zernike_Float)->Apply(Configure);
+BENCHMARK(BM_ZernikeWide_Dm642)->Apply(Configure);
+BENCHMARK(BM_ZernikeWide_Float)->Apply(Configure);
+BENCHMARK(BM_Blobs_Dm642)->Apply(Configure);
+BENCHMARK(BM_Blobs_Float)->Apply(Configure);
 BENCHMARK(BM_MeanShift_Dm642)->Apply(Configure);
 BENCHMARK(BM_MeanShift_Float)->Apply(Configure);
 BENCHMARK(BM_Sobel_Dm642)->Apply(Configure);
