@@ -206,45 +206,20 @@ void BM_Moments_Float(benchmark::State& state) {
   }
 }
 
-// Zernike magnitudes n <= 12 on the silhouette's box: the Q15 kernel and
-// the float basis with the same 64 x 64 grid.
-void BM_Zernike_Dm642(benchmark::State& state) {
+// Zernike magnitudes n <= 12 on the silhouette's box (wide = 0) or on the
+// silhouette scaled by 5 (wide = 1, about 500 x 300 px: the kernel's path
+// for regions beyond 256 px, dm642/zernike.h): the Q15 kernel and the float
+// basis with the same 64 x 64 grid.
+cv::Mat ZernikeBox(const benchmark::State& state) {
   const cv::Mat box = LeaderMask()(kLeaderBox);
-  std::vector<dm642_zernike_tables> tables(1);
-  if (dm642_zernike_build_tables(tables.data()) != 0) {
-    state.SkipWithError("tables");
-    return;
-  }
-  std::vector<uint32_t> grid(DM642_ZERNIKE_GRID * DM642_ZERNIKE_GRID);
-  int32_t magnitudes[DM642_ZERNIKE_MOMENTS];
-  for (auto _ : state) {
-    dm642_zernike_magnitudes_q15(box.data, static_cast<int32_t>(box.step), box.cols, box.rows,
-                                 tables.data(), grid.data(), magnitudes);
-    benchmark::DoNotOptimize(magnitudes[0]);
-  }
-  Predicted(state,
-            model::ZernikeTime(box.cols, box.rows, Runs(box), cv::countNonZero(box), kModel));
-}
-
-void BM_Zernike_Float(benchmark::State& state) {
-  const cv::Mat box = LeaderMask()(kLeaderBox);
-  perception::ZernikeOptions options;
-  options.max_order = DM642_ZERNIKE_MAX_ORDER;
-  options.grid_size = DM642_ZERNIKE_GRID;
-  const auto basis = perception::ZernikeBasis::Create(options);
-  for (auto _ : state) benchmark::DoNotOptimize(basis->Magnitudes(box));
-}
-
-// The same on the silhouette scaled by 5 (about 500 x 300 px): the kernel's
-// wide path (regions beyond 256 px, dm642/zernike.h).
-cv::Mat WideBox() {
+  if (state.range(0) == 0) return box;
   cv::Mat wide;
-  cv::resize(LeaderMask()(kLeaderBox), wide, cv::Size(), 5, 5, cv::INTER_NEAREST);
+  cv::resize(box, wide, cv::Size(), 5, 5, cv::INTER_NEAREST);
   return wide;
 }
 
-void BM_ZernikeWide_Dm642(benchmark::State& state) {
-  const cv::Mat box = WideBox();
+void BM_Zernike_Dm642(benchmark::State& state) {
+  const cv::Mat box = ZernikeBox(state);
   std::vector<dm642_zernike_tables> tables(1);
   if (dm642_zernike_build_tables(tables.data()) != 0) {
     state.SkipWithError("tables");
@@ -260,10 +235,14 @@ void BM_ZernikeWide_Dm642(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(magnitudes[0]);
   }
+  if (state.range(0) == 0) {
+    Predicted(state,
+              model::ZernikeTime(box.cols, box.rows, Runs(box), cv::countNonZero(box), kModel));
+  }
 }
 
-void BM_ZernikeWide_Float(benchmark::State& state) {
-  const cv::Mat box = WideBox();
+void BM_Zernike_Float(benchmark::State& state) {
+  const cv::Mat box = ZernikeBox(state);
   perception::ZernikeOptions options;
   options.max_order = DM642_ZERNIKE_MAX_ORDER;
   options.grid_size = DM642_ZERNIKE_GRID;
@@ -419,10 +398,8 @@ BENCHMARK(BM_Components_Dm642)->Apply(Configure);
 BENCHMARK(BM_Components_OpenCv)->Apply(Configure);
 BENCHMARK(BM_Moments_Dm642)->Apply(Configure);
 BENCHMARK(BM_Moments_Float)->ArgName("whole_frame")->Arg(0)->Arg(1)->Apply(Configure);
-BENCHMARK(BM_Zernike_Dm642)->Apply(Configure);
-BENCHMARK(BM_Zernike_Float)->Apply(Configure);
-BENCHMARK(BM_ZernikeWide_Dm642)->Apply(Configure);
-BENCHMARK(BM_ZernikeWide_Float)->Apply(Configure);
+BENCHMARK(BM_Zernike_Dm642)->ArgName("wide")->Arg(0)->Arg(1)->Apply(Configure);
+BENCHMARK(BM_Zernike_Float)->ArgName("wide")->Arg(0)->Arg(1)->Apply(Configure);
 BENCHMARK(BM_Blobs_Dm642)->Apply(Configure);
 BENCHMARK(BM_Blobs_Float)->Apply(Configure);
 BENCHMARK(BM_MeanShift_Dm642)->Apply(Configure);
