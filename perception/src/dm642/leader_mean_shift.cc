@@ -11,15 +11,11 @@
 namespace uavtb::perception {
 namespace {
 
-// The float tracker's features (mean_shift_tracker.cc): grey levels of a
-// CV_8UC1 frame; for a colour frame OpenCV's 8-bit HSV (the capture's
-// colour conversion, integer), the hue scaled to 0..255 by h 256 / 180 so
-// that 256 >> bin_shift bins are the float tracker's bins over 0..180, and
-// the usable pixels (saturation >= min_saturation, value in [min_value,
-// max_value]) as a 0x00 / 0xFF plane.
-struct Features {
-  cv::Mat feature, usable;  // usable empty for grey frames
-};
+// The features are the float tracker's (ComputeMeanShiftFeatures, OpenCV's
+// integer 8-bit HSV for colour frames), with the hue scaled to 0..255 by
+// h 256 / 180 so that 256 >> bin_shift bins are the float tracker's bins
+// over 0..180, and its mask as the 0x00 / 0xFF plane of usable pixels.
+using Features = MeanShiftFeatures;
 
 class Dm642MeanShift final : public MeanShiftTracker {
  public:
@@ -35,7 +31,7 @@ class Dm642MeanShift final : public MeanShiftTracker {
     if (clipped.empty()) return Status::Error("dm642 mean shift: the box does not overlap the frame");
     const Features f = Compute(frame(clipped));
     const int32_t r = dm642_mean_shift_init_masked(
-        f.feature.data, f.usable.empty() ? nullptr : f.usable.data,
+        f.feature.data, f.mask.empty() ? nullptr : f.mask.data,
         static_cast<int32_t>(f.feature.step), clipped.width, clipped.height,
         {0, 0, clipped.width, clipped.height}, bin_shift_, &model_);
     if (r == DM642_ERR_EMPTY) {
@@ -55,20 +51,15 @@ class Dm642MeanShift final : public MeanShiftTracker {
         frame.size() != size_) {
       return last_;
     }
-    // As the float tracker: the features of the region the window can
-    // reach in max_iterations steps (each moves it by at most half its size).
+    // As the float tracker: the features of the region the window can reach.
     const cv::Rect& box = last_.box;
-    const int grow_x = opt_.max_iterations * (box.width / 2 + 1);
-    const int grow_y = opt_.max_iterations * (box.height / 2 + 1);
-    const cv::Rect region = cv::Rect(box.x - grow_x, box.y - grow_y, box.width + 2 * grow_x,
-                                     box.height + 2 * grow_y) &
-                            cv::Rect(0, 0, frame.cols, frame.rows);
+    const cv::Rect region = MeanShiftReach(box, opt_.max_iterations, frame.size());
     const Features f = Compute(frame(region));
     const cv::Rect local = box - region.tl();
     dm642_rect window{local.x, local.y, local.width, local.height};
     int32_t rho_q15 = 0;
     const int32_t it = dm642_mean_shift_track_masked(
-        f.feature.data, f.usable.empty() ? nullptr : f.usable.data,
+        f.feature.data, f.mask.empty() ? nullptr : f.mask.data,
         static_cast<int32_t>(f.feature.step), region.width, region.height, &model_,
         opt_.max_iterations, &window, &rho_q15);
     last_.iterations = it;
@@ -81,19 +72,15 @@ class Dm642MeanShift final : public MeanShiftTracker {
   MeanShiftState state() const override { return last_.state; }
 
  private:
-  // Continuous planes (one stride for both).
+  // The float tracker's features as continuous planes (one stride for
+  // both), the hue scaled to 0..255.
   Features Compute(const cv::Mat& image) const {
-    Features f;
-    if (image.type() == CV_8UC1) {
-      f.feature = image.clone();
-      return f;
+    Features f = ComputeMeanShiftFeatures(image, opt_);
+    if (f.mask.empty()) {
+      f.feature = f.feature.clone();
+    } else {
+      cv::LUT(f.feature, hue_lut_, f.feature);
     }
-    cv::Mat hsv, hue;
-    cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);
-    cv::inRange(hsv, cv::Scalar(0, opt_.min_saturation, opt_.min_value),
-                cv::Scalar(180, 255, opt_.max_value), f.usable);
-    cv::extractChannel(hsv, hue, 0);
-    cv::LUT(hue, hue_lut_, f.feature);
     return f;
   }
 

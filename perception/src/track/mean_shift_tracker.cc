@@ -19,12 +19,7 @@ Status CheckRange(const char* name, double value, double lo, double hi) {
   return Status::Ok();
 }
 
-// The tracked feature of a frame (hue or grey) and, for colour frames, the
-// mask of pixels whose hue is reliable (empty: every pixel counts).
-struct FeatureImage {
-  cv::Mat feature;
-  cv::Mat mask;
-};
+using FeatureImage = MeanShiftFeatures;
 
 class HistogramMeanShift final : public MeanShiftTracker {
  public:
@@ -70,11 +65,7 @@ class HistogramMeanShift final : public MeanShiftTracker {
     // by max_iterations such steps, and the features outside that region are
     // never read (the result is the whole frame's, at a fraction of the cost).
     const cv::Rect& box = last_.box;
-    const int grow_x = opt_.max_iterations * (box.width / 2 + 1);
-    const int grow_y = opt_.max_iterations * (box.height / 2 + 1);
-    const cv::Rect region = cv::Rect(box.x - grow_x, box.y - grow_y, box.width + 2 * grow_x,
-                                     box.height + 2 * grow_y) &
-                            cv::Rect(0, 0, frame.cols, frame.rows);
+    const cv::Rect region = MeanShiftReach(box, opt_.max_iterations, frame.size());
     const FeatureImage image = Features(frame(region));
     cv::Mat probability;
     const int channel = 0;
@@ -94,19 +85,7 @@ class HistogramMeanShift final : public MeanShiftTracker {
   MeanShiftState state() const override { return last_.state; }
 
  private:
-  FeatureImage Features(const cv::Mat& frame) const {
-    FeatureImage image;
-    if (frame.type() == CV_8UC1) {
-      image.feature = frame;
-      return image;
-    }
-    cv::Mat hsv;
-    cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
-    cv::inRange(hsv, cv::Scalar(0, opt_.min_saturation, opt_.min_value),
-                cv::Scalar(180, 255, opt_.max_value), image.mask);
-    cv::extractChannel(hsv, image.feature, 0);
-    return image;
-  }
+  FeatureImage Features(const cv::Mat& frame) const { return ComputeMeanShiftFeatures(frame, opt_); }
 
   cv::Mat Histogram(const FeatureImage& image, const cv::Rect& box) const {
     const cv::Mat feature = image.feature(box);
@@ -150,6 +129,29 @@ Status MeanShiftTrackerOptions::Validate() const {
   if (Status s = CheckRange("max_iterations", max_iterations, 1, 1000); !s.ok()) return s;
   if (Status s = CheckRange("epsilon_px", epsilon_px, 0, 100); !s.ok()) return s;
   return CheckRange("lost_similarity", lost_similarity, 0, 1);
+}
+
+MeanShiftFeatures ComputeMeanShiftFeatures(const cv::Mat& frame,
+                                           const MeanShiftTrackerOptions& o) {
+  MeanShiftFeatures image;
+  if (frame.type() == CV_8UC1) {
+    image.feature = frame;
+    return image;
+  }
+  cv::Mat hsv;
+  cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV);
+  cv::inRange(hsv, cv::Scalar(0, o.min_saturation, o.min_value), cv::Scalar(180, 255, o.max_value),
+              image.mask);
+  cv::extractChannel(hsv, image.feature, 0);
+  return image;
+}
+
+cv::Rect MeanShiftReach(const cv::Rect& box, int max_iterations, cv::Size frame) {
+  const int grow_x = max_iterations * (box.width / 2 + 1);
+  const int grow_y = max_iterations * (box.height / 2 + 1);
+  return cv::Rect(box.x - grow_x, box.y - grow_y, box.width + 2 * grow_x,
+                  box.height + 2 * grow_y) &
+         cv::Rect(0, 0, frame.width, frame.height);
 }
 
 StatusOr<std::unique_ptr<MeanShiftTracker>> CreateMeanShiftTracker(

@@ -84,6 +84,22 @@ class MeanShiftTracker {
   virtual MeanShiftState state() const = 0;
 };
 
+// The tracked feature of a frame: its grey levels (CV_8UC1; `mask` empty,
+// every pixel counts) or, for a colour frame, OpenCV's 8-bit hue 0..180
+// with `mask` 255 where the hue is reliable (saturation >= min_saturation,
+// value in [min_value, max_value]). The DM642 tracker reads the same.
+struct MeanShiftFeatures {
+  cv::Mat feature;
+  cv::Mat mask;
+};
+MeanShiftFeatures ComputeMeanShiftFeatures(const cv::Mat& frame,
+                                           const MeanShiftTrackerOptions& options);
+
+// The region a window `box` can reach in max_iterations mean shift steps
+// (each moves it by at most half its size), clipped to the frame: the
+// features outside it are never read.
+cv::Rect MeanShiftReach(const cv::Rect& box, int max_iterations, cv::Size frame);
+
 // Errors: options that fail Validate().
 StatusOr<std::unique_ptr<MeanShiftTracker>> CreateMeanShiftTracker(
     const MeanShiftTrackerOptions& options);
