@@ -6,14 +6,16 @@
 #include <iostream>
 
 #include "exit_code.h"
-#include "uavtb/scenarios/datagen.h"
+#include "uavtb/workflows/datagen.h"
 
 namespace uavtb::app {
 
 DatagenCli::DatagenCli(CLI::App& app) {
-  datagen_ = app.add_subcommand(
-      "datagen", "Render a labelled dataset from a datagen spec (docs/datagen.md)");
-  datagen_->add_option("spec", spec_, "datagen spec YAML file")->required()->check(CLI::ExistingFile);
+  datagen_ = app.add_subcommand("datagen",
+                                "Render a labelled dataset from a datagen spec (docs/datagen.md)");
+  datagen_->add_option("spec", spec_, "datagen spec YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   datagen_->add_option("--out", out_, "dataset folder")->required();
   datagen_->add_option("--shard", shard_, "render shard i of N (sequences k with k mod N = i)");
   seed_opt_ = datagen_->add_option("--seed", seed_, "override the spec's seed");
@@ -40,26 +42,26 @@ int DatagenCli::Run(bool quiet) const {
 }
 
 int DatagenCli::Generate(bool quiet) const {
-  auto spec = scenarios::LoadDatagenSpec(spec_);
+  auto spec = workflows::LoadDatagenSpec(spec_);
   if (!spec.ok()) return ExitFor(spec.status());
-  auto shard = scenarios::ParseShard(shard_);
+  auto shard = workflows::ParseShard(shard_);
   if (!shard.ok()) return ExitFor(shard.status());
-  scenarios::DatagenOptions options;
+  workflows::DatagenOptions options;
   options.out_dir = out_;
   options.shard = shard.value();
   options.jobs = jobs_;
   if (*seed_opt_) options.seed = seed_;
   options.progress = !quiet && ::isatty(STDERR_FILENO);
-  auto r = scenarios::RunDatagen(spec.value(), options);
+  auto r = workflows::RunDatagen(spec.value(), options);
   if (!r.ok()) return ExitFor(r.status());
   if (r->sequences_done == 0 && r->sequences_skipped == 0) {
     std::printf("%s: already complete\n", out_.c_str());
     return 0;
   }
-  std::printf("%s: %d sequences rendered, %d already complete; %ld labelled frames in %.1f s "
-              "(%.1f frames/s)\n",
-              out_.c_str(), r->sequences_done, r->sequences_skipped, r->frames, r->wall_s,
-              r->frames_per_s);
+  std::printf(
+      "%s: %d sequences rendered, %d already complete; %ld labelled frames in %.1f s "
+      "(%.1f frames/s)\n",
+      out_.c_str(), r->sequences_done, r->sequences_skipped, r->frames, r->wall_s, r->frames_per_s);
   if (r->finalized) {
     std::printf("  dataset: %s (annotations/coco.json, labels/, mot/, pose/, dataset.json)\n",
                 out_.c_str());
@@ -71,13 +73,13 @@ int DatagenCli::Generate(bool quiet) const {
 
 int DatagenCli::Merge() const {
   std::vector<std::filesystem::path> dirs(shards_.begin(), shards_.end());
-  if (Status st = scenarios::MergeDatagen(dirs, out_); !st.ok()) return ExitFor(st);
+  if (Status st = workflows::MergeDatagen(dirs, out_); !st.ok()) return ExitFor(st);
   std::printf("%s: merged %zu shards\n", out_.c_str(), dirs.size());
   return 0;
 }
 
 int DatagenCli::Verify() const {
-  auto r = scenarios::VerifyDataset(verify_dir_);
+  auto r = workflows::VerifyDataset(verify_dir_);
   if (!r.ok()) return ExitFor(r.status());
   for (const auto& p : r->problems) std::printf("%s\n", p.c_str());
   std::printf("%s: %ld files, %zu problems\n", verify_dir_.c_str(), r->files, r->problems.size());

@@ -64,7 +64,7 @@ int LeaderCli::Run(bool quiet) const {
 }
 
 int LeaderCli::WriteDatabases(bool quiet) const {
-  scenarios::LeaderDbOptions o = db_options_;
+  workflows::LeaderDbOptions o = db_options_;
   o.out_dir = db_out_;
   o.databases = databases_;
   o.db3_classes.clear();
@@ -73,7 +73,7 @@ int LeaderCli::WriteDatabases(bool quiet) const {
     o.db3_classes.push_back(c.name);
   }
   o.progress = !quiet && ::isatty(STDERR_FILENO);
-  auto r = scenarios::WriteLeaderDatabases(o);
+  auto r = workflows::WriteLeaderDatabases(o);
   if (!r.ok()) return ExitFor(r.status());
   std::printf("%s: %d images in %.1f s (%.1f ms per render); leader_db.json lists the databases\n",
               db_out_.c_str(), r->images, r->wall_s, r->render_ms);
@@ -81,7 +81,7 @@ int LeaderCli::WriteDatabases(bool quiet) const {
 }
 
 int LeaderCli::Evaluate(bool quiet) const {
-  scenarios::LeaderEvalOptions o = eval_options_;
+  workflows::LeaderEvalOptions o = eval_options_;
   o.data_dir = eval_data_;
   o.out_dir = eval_out_.empty()
                   ? std::filesystem::path(eval_data_) / ("eval_db" + std::to_string(o.db))
@@ -89,10 +89,10 @@ int LeaderCli::Evaluate(bool quiet) const {
   o.identification = !no_identification_;
   o.features = !no_features_;
   o.progress = !quiet && ::isatty(STDERR_FILENO);
-  auto r = scenarios::RunLeaderEval(o);
+  auto r = workflows::RunLeaderEval(o);
   if (!r.ok()) return ExitFor(r.status());
-  const auto& tests = scenarios::LeaderTestNames();
-  auto print = [&](const char* title, const std::vector<scenarios::LeaderAccuracyRow>& rows) {
+  const auto& tests = workflows::LeaderTestNames();
+  auto print = [&](const char* title, const std::vector<workflows::LeaderAccuracyRow>& rows) {
     if (rows.empty()) return;
     std::printf("%s (accuracy %%)\n  %-11s", title, "");
     for (const auto& t : tests) std::printf(" %9s", t.c_str());

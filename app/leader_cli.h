@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "uavtb/scenarios/leader_db.h"
+#include "uavtb/workflows/leader_paper.h"
 
 namespace uavtb::app {
 
@@ -27,9 +27,9 @@ class LeaderCli {
   std::string db_out_;
   std::vector<int> databases_ = {1, 2, 3};
   int classes_ = 35;
-  scenarios::LeaderDbOptions db_options_;
+  workflows::LeaderDbOptions db_options_;
   std::string eval_data_, eval_out_;
-  scenarios::LeaderEvalOptions eval_options_;
+  workflows::LeaderEvalOptions eval_options_;
   bool no_identification_ = false, no_features_ = false, quiet_ = false;
 };
 

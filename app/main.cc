@@ -10,17 +10,20 @@
 #include <thread>
 
 #include "datagen_cli.h"
+#include "exit_code.h"
 #include "leader_cli.h"
+#include "uavtb/perception/metrics/coco_eval.h"
 #include "uavtb/perception/metrics/mot_metrics.h"
-#include "uavtb/scenarios/coco_eval.h"
+#include "uavtb/scenarios/config/chain_file.h"
 #include "uavtb/scenarios/loader.h"
-#include "uavtb/scenarios/regress.h"
 #include "uavtb/scenarios/runner.h"
-#include "uavtb/scenarios/tools.h"
-#include "uavtb/scenarios/tune.h"
+#include "uavtb/workflows/regress.h"
+#include "uavtb/workflows/tools.h"
+#include "uavtb/workflows/tune.h"
 
 namespace {
 
+using uavtb::app::ExitFor;
 using uavtb::scenarios::RunResult;
 using uavtb::scenarios::Scenario;
 
@@ -61,15 +64,10 @@ int Run(const std::string& file, const uavtb::scenarios::RunOptions& options) {
   return result->passed ? kExitPass : kExitFail;
 }
 
-int ExitFor(const uavtb::Status& st) {
-  std::cerr << "uavtb: " << st.message() << "\n";
-  return st.internal() ? kExitInternal : kExitBadInput;
-}
-
-int Inject(const std::string& chain_file, const uavtb::scenarios::InjectImageOptions& options) {
+int Inject(const std::string& chain_file, const uavtb::workflows::InjectImageOptions& options) {
   auto chain = uavtb::scenarios::LoadChainFile(chain_file);
   if (!chain.ok()) return ExitFor(chain.status());
-  if (uavtb::Status st = uavtb::scenarios::InjectImage(chain.value(), options); !st.ok()) {
+  if (uavtb::Status st = uavtb::workflows::InjectImage(chain.value(), options); !st.ok()) {
     return ExitFor(st);
   }
   std::printf("wrote %s (records: %s.json)\n", options.out.string().c_str(),
@@ -77,16 +75,16 @@ int Inject(const std::string& chain_file, const uavtb::scenarios::InjectImageOpt
   return kExitPass;
 }
 
-int Gallery(const std::string& file, const uavtb::scenarios::GalleryOptions& options) {
+int Gallery(const std::string& file, const uavtb::workflows::GalleryOptions& options) {
   auto scenario = Load(file);
   if (!scenario.ok()) return ExitFor(scenario.status());
-  auto result = uavtb::scenarios::WriteGallery(scenario.value(), options);
+  auto result = uavtb::workflows::WriteGallery(scenario.value(), options);
   if (!result.ok()) return ExitFor(result.status());
   std::printf("wrote %s (%d tiles)\n", result->sheet.string().c_str(), result->tiles);
   return kExitPass;
 }
 
-int RunRegress(uavtb::scenarios::RegressOptions options) {
+int RunRegress(uavtb::workflows::RegressOptions options) {
   if (options.paths.empty()) {
     std::error_code ec;
     options.paths = {std::filesystem::is_directory("scenarios", ec)
@@ -99,18 +97,18 @@ int RunRegress(uavtb::scenarios::RegressOptions options) {
     std::cerr << "uavtb: cannot find its own executable\n";
     return kExitInternal;
   }
-  auto result = uavtb::scenarios::Regress(options);
+  auto result = uavtb::workflows::Regress(options);
   if (!result.ok()) return ExitFor(result.status());
-  std::fputs(uavtb::scenarios::RegressSummary(result.value()).c_str(), stdout);
+  std::fputs(uavtb::workflows::RegressSummary(result.value()).c_str(), stdout);
   std::printf("junit: %s\nreport: %s\n", (options.out_dir / "junit.xml").string().c_str(),
               (options.out_dir / "report.html").string().c_str());
   return result->all_pass ? kExitPass : kExitFail;
 }
 
-int RunTune(const std::string& file, const uavtb::scenarios::TuneOptions& options) {
-  auto spec = uavtb::scenarios::LoadTuneSpec(file);
+int RunTune(const std::string& file, const uavtb::workflows::TuneOptions& options) {
+  auto spec = uavtb::workflows::LoadTuneSpec(file);
   if (!spec.ok()) return ExitFor(spec.status());
-  auto r = uavtb::scenarios::Tune(spec.value(), options);
+  auto r = uavtb::workflows::Tune(spec.value(), options);
   if (!r.ok()) return ExitFor(r.status());
   const auto& best = r->evaluations[r->best];
   std::printf("%s: %zu evaluations (%s), seeds", spec->scenario.name.c_str(), r->evaluations.size(),
@@ -133,9 +131,9 @@ int RunTune(const std::string& file, const uavtb::scenarios::TuneOptions& option
 
 // One line of a `uavtb tune --batch-command` batch file (a Slurm array task).
 int RunTuneWorker(const std::string& file, const std::string& batch_file, int task) {
-  auto spec = uavtb::scenarios::LoadTuneSpec(file);
+  auto spec = uavtb::workflows::LoadTuneSpec(file);
   if (!spec.ok()) return ExitFor(spec.status());
-  auto r = uavtb::scenarios::RunTuneTask(spec.value(), batch_file, task);
+  auto r = uavtb::workflows::RunTuneTask(spec.value(), batch_file, task);
   if (!r.ok()) return ExitFor(r.status());
   std::printf("%s task %d (seed %llu): %s\n", batch_file.c_str(), task,
               static_cast<unsigned long long>(r->seed),
@@ -146,9 +144,9 @@ int RunTuneWorker(const std::string& file, const std::string& batch_file, int ta
 int RunEval(const std::string& gt_file, const std::string& pred_file, const std::string& format,
             double iou) {
   if (format == "coco") {
-    auto r = uavtb::scenarios::EvaluateCoco(gt_file, pred_file, iou);
+    auto r = uavtb::perception::EvaluateCoco(gt_file, pred_file, iou);
     if (!r.ok()) return ExitFor(r.status());
-    std::fputs(uavtb::scenarios::CocoEvalTable(r.value()).c_str(), stdout);
+    std::fputs(uavtb::perception::CocoEvalTable(r.value()).c_str(), stdout);
     return kExitPass;
   }
   namespace perception = uavtb::perception;
@@ -191,30 +189,34 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
 
   std::string chain_file;
-  uavtb::scenarios::InjectImageOptions inject_options;
+  uavtb::workflows::InjectImageOptions inject_options;
   std::uint64_t inject_seed = 0;
   CLI::App* inject = app.add_subcommand(
       "inject", "Apply an injector chain (docs/injectors.md) to an image from disk");
   inject->add_option("--in", inject_options.in, "input image (8-bit grey or colour)")
       ->required()
       ->check(CLI::ExistingFile);
-  inject->add_option("--chain", chain_file, "chain YAML file")->required()->check(CLI::ExistingFile);
+  inject->add_option("--chain", chain_file, "chain YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   inject->add_option("--out", inject_options.out, "output image; records go to <out>.json")
       ->required();
   CLI::Option* inject_seed_opt =
       inject->add_option("--seed", inject_seed, "override the chain file's seed");
-  inject->add_option("--frames", inject_options.frames,
-                     "apply the chain to N copies in sequence (<stem>_0000<ext> ...)")
+  inject
+      ->add_option("--frames", inject_options.frames,
+                   "apply the chain to N copies in sequence (<stem>_0000<ext> ...)")
       ->check(CLI::Range(1, 100000));
   inject->add_option("--rate", inject_options.rate_hz, "frame rate of that sequence, Hz")
       ->check(CLI::PositiveNumber);
 
   std::string gallery_file;
-  uavtb::scenarios::GalleryOptions gallery_options;
+  uavtb::workflows::GalleryOptions gallery_options;
   std::uint64_t gallery_seed = 0;
   CLI::App* gallery = app.add_subcommand(
       "gallery", "Contact sheet of one frame through every injector at three strengths");
-  gallery->add_option("scenario", gallery_file, "scenario YAML file (default: the default scenario)")
+  gallery
+      ->add_option("scenario", gallery_file, "scenario YAML file (default: the default scenario)")
       ->check(CLI::ExistingFile);
   gallery->add_option("--out", gallery_options.out_dir, "output folder")->required();
   gallery->add_option("--camera", gallery_options.camera,
@@ -223,7 +225,7 @@ int main(int argc, char** argv) {
   CLI::Option* gallery_seed_opt =
       gallery->add_option("--seed", gallery_seed, "override the scenario's seed");
 
-  uavtb::scenarios::RegressOptions regress_options;
+  uavtb::workflows::RegressOptions regress_options;
   std::string baseline_dir;
   bool regress_no_video = false;
   CLI::App* regress = app.add_subcommand(
@@ -240,9 +242,9 @@ int main(int argc, char** argv) {
   regress->add_flag("--no-video", regress_no_video, "do not write camera videos");
 
   std::string tune_file;
-  uavtb::scenarios::TuneOptions tune_options;
-  CLI::App* tune = app.add_subcommand(
-      "tune", "Tune formation gains over closed-loop runs (docs/tune.md)");
+  uavtb::workflows::TuneOptions tune_options;
+  CLI::App* tune =
+      app.add_subcommand("tune", "Tune formation gains over closed-loop runs (docs/tune.md)");
   tune->add_option("spec", tune_file, "tune spec YAML file")->required()->check(CLI::ExistingFile);
   tune->add_option("-j,--jobs", tune_options.jobs, "runs at a time (default: the core count)")
       ->check(CLI::Range(1, 1024));
@@ -267,8 +269,9 @@ int main(int argc, char** argv) {
   std::string eval_gt, eval_pred, eval_format = "mot";
   double eval_iou = 0.5;
   CLI::App* eval = app.add_subcommand(
-      "eval", "Tracking metrics (CLEAR-MOT, IDF1, detection P/R/F) of MOTChallenge files, "
-              "detection P/R/F and AP of COCO files");
+      "eval",
+      "Tracking metrics (CLEAR-MOT, IDF1, detection P/R/F) of MOTChallenge files, "
+      "detection P/R/F and AP of COCO files");
   eval->add_option("--gt", eval_gt, "ground truth: MOTChallenge text or COCO JSON")
       ->required()
       ->check(CLI::ExistingFile);

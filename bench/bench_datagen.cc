@@ -18,9 +18,9 @@
 #include <map>
 #include <sstream>
 
-#include "uavtb/scenarios/datagen.h"
+#include "uavtb/workflows/datagen.h"
 
-namespace uavtb::scenarios {
+namespace uavtb::workflows {
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,7 +39,8 @@ const DatagenSpec* Spec(int msaa) {
     yaml.replace(yaml.find("frames_per_sequence: 100"), 24, "frames_per_sequence: 40");
     const std::string rel = "scenario: ../";
     yaml.replace(yaml.find(rel), rel.size(), "scenario: " + std::string(UAVTB_SOURCE_DIR) + "/");
-    const fs::path copy = fs::temp_directory_path() / ("uavtb_bench_datagen_" + std::to_string(::getpid()) + ".yaml");
+    const fs::path copy =
+        fs::temp_directory_path() / ("uavtb_bench_datagen_" + std::to_string(::getpid()) + ".yaml");
     std::ofstream(copy) << yaml;
     auto loaded = LoadDatagenSpec(copy);
     fs::remove(copy);
@@ -57,7 +58,8 @@ void BM_Datagen(benchmark::State& state) {
     state.SkipWithError("cannot load the spec");
     return;
   }
-  const fs::path out = fs::temp_directory_path() / ("uavtb_bench_datagen_" + std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("uavtb_bench_datagen_" + std::to_string(::getpid()));
   long frames = 0;
   double wall_s = 0;
   std::map<std::string, double> stage_ms;
@@ -101,6 +103,6 @@ BENCHMARK(BM_Datagen)
     ->Iterations(1);
 
 }  // namespace
-}  // namespace uavtb::scenarios
+}  // namespace uavtb::workflows
 
 BENCHMARK_MAIN();

@@ -24,9 +24,9 @@
 #include "uavtb/perception/dm642/morphology.h"
 #include "uavtb/perception/dm642/timing_model.h"
 #include "uavtb/perception/dm642/zernike.h"
-#include "uavtb/perception/leader_moments_pipeline.h"
 #include "uavtb/perception/moments/moments.h"
 #include "uavtb/perception/moments/zernike.h"
+#include "uavtb/perception/pipeline/leader_moments_pipeline.h"
 #include "uavtb/perception/track/mean_shift_tracker.h"
 
 namespace {

@@ -20,9 +20,9 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "leader_moments_scene.h"
+#include "support/leader_moments_scene.h"
 #include "uavtb/perception/dm642/leader_kernels.h"
-#include "uavtb/perception/leader_moments_pipeline.h"
+#include "uavtb/perception/pipeline/leader_moments_pipeline.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "uavtb/perception/pipeline.h"
+#include "uavtb/perception/pipeline/pipeline.h"
 
 namespace {
 

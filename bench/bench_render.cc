@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "support/world_renderer.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/sim/world.h"
@@ -37,19 +38,13 @@ constexpr Resolution kResolutions[] = {{"nose320", 320, 240, 0},
 constexpr int kQuark = 3;
 
 sim::WorldSpec BenchSpec() {
-  sim::WorldSpec spec;
+  sim::WorldSpec spec = uavtb::testing::OpenFieldSpec();
   // UAVTB_BENCH_WORLD compares variants of the base world (MSAA, plane grid).
-  const char* world_override = std::getenv("UAVTB_BENCH_WORLD");
-  spec.world_file = world_override != nullptr
-                        ? std::string(world_override)
-                        : std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
-  spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
-  sim::VehicleSpec leader;
-  leader.name = "leader";
-  leader.start_pos = Vec3(20, 0, 30);
-  sim::VehicleSpec follower;
-  follower.name = "follower";
-  follower.start_pos = Vec3(0, 0, 30);
+  if (const char* world_override = std::getenv("UAVTB_BENCH_WORLD")) {
+    spec.world_file = world_override;
+  }
+  const sim::VehicleSpec leader = uavtb::testing::Quadrotor("leader", Vec3(20, 0, 30));
+  sim::VehicleSpec follower = uavtb::testing::Quadrotor("follower", Vec3(0, 0, 30));
   follower.livery_rgb = Vec3(0.2, 0.3, 0.9);
   for (const Resolution& r : kResolutions) {
     sim::CameraMount mount;
@@ -76,19 +71,15 @@ struct Bench {
 Bench& GetBench() {
   static Bench* bench = [] {
     auto* b = new Bench;
-    StatusOr<std::unique_ptr<sim::World>> world = sim::World::Create(BenchSpec());
-    if (!world.ok()) {
-      b->error = "World::Create: " + world.status().message();
+    StatusOr<uavtb::testing::WorldRenderer> built =
+        uavtb::testing::CreateWorldRenderer(BenchSpec());
+    if (!built.ok()) {
+      b->error = built.status().message();
       return b;
     }
-    b->world = std::move(world).value();
+    b->world = std::move(built->world);
+    b->renderer = std::move(built->renderer);
     b->world->Step();  // kinematics of a stepped state
-    StatusOr<std::unique_ptr<Renderer>> renderer = Renderer::Create(*b->world);
-    if (!renderer.ok()) {
-      b->error = "Renderer::Create: " + renderer.status().message();
-      return b;
-    }
-    b->renderer = std::move(renderer).value();
     return b;
   }();
   return *bench;

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "support/world_renderer.h"
 #include "uavtb/core/rng.h"
 #include "uavtb/render/inject/subframe_blur.h"
 #include "uavtb/render/inject/subframes.h"
@@ -36,32 +37,19 @@ struct Bench {
 Bench& GetBench() {
   static Bench* bench = [] {
     auto* b = new Bench;
-    sim::WorldSpec spec;
-    spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
-    spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
-    sim::VehicleSpec leader;
-    leader.name = "leader";
-    leader.start_pos = Vec3(20, 0, 30);
-    sim::VehicleSpec follower;
-    follower.name = "follower";
-    follower.start_pos = Vec3(0, 0, 30);
-    follower.livery_rgb = Vec3(0.2, 0.3, 0.9);
+    sim::WorldSpec spec = uavtb::testing::OpenFieldSpec();
     sim::CameraMount nose;
     nose.name = "nose";
-    follower.cameras = {nose};
-    spec.vehicles = {leader, follower};
-    auto world = sim::World::Create(spec);
-    if (!world.ok()) {
-      b->error = world.status().message();
+    sim::VehicleSpec follower = uavtb::testing::Quadrotor("follower", Vec3(0, 0, 30), {nose});
+    follower.livery_rgb = Vec3(0.2, 0.3, 0.9);
+    spec.vehicles = {uavtb::testing::Quadrotor("leader", Vec3(20, 0, 30)), follower};
+    auto built = uavtb::testing::CreateWorldRenderer(spec);
+    if (!built.ok()) {
+      b->error = built.status().message();
       return b;
     }
-    b->world = std::move(world).value();
-    auto renderer = Renderer::Create(*b->world);
-    if (!renderer.ok()) {
-      b->error = renderer.status().message();
-      return b;
-    }
-    b->renderer = std::move(renderer).value();
+    b->world = std::move(built->world);
+    b->renderer = std::move(built->renderer);
     b->request.labels = false;
     b->source = std::make_unique<WorldSubframeSource>(*b->world, *b->renderer, kCamera, b->request);
     return b;

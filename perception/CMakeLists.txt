@@ -1,10 +1,5 @@
 add_library(uavtb_perception
   src/messages.cc
-  src/pipeline.cc
-  src/leader_moments_pipeline.cc
-  src/leader_moments_pipeline_options.cc
-  src/leader_moments_pipeline_search.cc
-  src/leader_moments_pipeline_segment.cc
   src/bgsub/approx_median.cc
   src/bgsub/frame_difference.cc
   src/bgsub/mixture_of_gaussians.cc
@@ -14,12 +9,19 @@ add_library(uavtb_perception
   src/identify/moment_identifier.cc
   src/identify/moment_signature.cc
   src/metrics/assignment.cc
+  src/metrics/coco_eval.cc
   src/metrics/mot_metrics.cc
   src/moments/moments.cc
   src/moments/radial.cc
   src/moments/zernike.cc
+  src/pipeline/color_blob_pipeline.cc
+  src/pipeline/leader_moments_options.cc
+  src/pipeline/leader_moments_pipeline.cc
+  src/pipeline/leader_moments_search.cc
+  src/pipeline/leader_moments_segment.cc
   src/pose/pose_table.cc
   src/pose/pose_table_file.cc
+  src/segment/foreground.cc
   src/stabilize/stabilizer.cc
   src/track/leader_tracker.cc
   src/track/mean_shift_tracker.cc)
@@ -29,7 +31,7 @@ target_include_directories(uavtb_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 # headers (frame.h, camera_model.h) but never includes MuJoCo.
 target_link_libraries(uavtb_perception PUBLIC uavtb_render opencv_core opencv_imgproc
                                        PRIVATE opencv_video opencv_calib3d opencv_features2d
-                                               uavtb_warnings)
+                                               nlohmann_json::nlohmann_json uavtb_warnings)
 
 # Fixed-point DM642 kernels (ARCHITECTURE.md: Fixed-point kernels): C11, no
 # floating point. With GCC on x86 -mgeneral-regs-only makes any float or

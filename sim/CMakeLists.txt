@@ -6,6 +6,7 @@ add_library(uavtb_sim
   src/environment.cc
   src/path_fillet.cc
   src/mjcf_composer.cc
+  src/navigation.cc
   src/wind.cc
   src/world.cc)
 target_include_directories(uavtb_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

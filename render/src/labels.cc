@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scene_renderer.h"
+#include "uavtb/render/scene_renderer.h"
 
 namespace uavtb::render::internal {
 

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "scene_renderer.h"
+#include "uavtb/render/scene_renderer.h"
 
 namespace uavtb::render {
 namespace {
@@ -32,7 +32,8 @@ StatusOr<ResolvedCamera> Resolve(const sim::World& world, const std::string& cam
   }
 
   ResolvedCamera resolved;
-  for (const sim::CameraMount& mount : fixed ? world.world_cameras() : world.vehicle_spec(v).cameras) {
+  for (const sim::CameraMount& mount :
+       fixed ? world.world_cameras() : world.vehicle_spec(v).cameras) {
     if (mount.name == name) resolved.mount = &mount;
   }
   resolved.view.cam_id = world.CameraId(vehicle, name);

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gl_context.h"
-#include "scene_renderer.h"
+#include "uavtb/render/scene_renderer.h"
 
 namespace uavtb::render::internal {
 namespace {
@@ -343,8 +343,8 @@ cv::Rect SceneRenderer::GeomBounds(const mjvGeom& geom, const CameraView& view) 
                                m_->geom_rbound[geom.objid]);
 }
 
-void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_id,
-                                       cv::Mat* depth_m, RenderTimings* timings) {
+void SceneRenderer::RenderSegmentation(const CameraView& view, cv::Mat* object_id, cv::Mat* depth_m,
+                                       RenderTimings* timings) {
   Stopwatch segmentation_time;
   std::fill(stats_.begin(), stats_.end(), PixelStats{});
   cv::Rect rect(0, 0, view.width, view.height);

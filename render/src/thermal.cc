@@ -1,4 +1,4 @@
-#include "thermal.h"
+#include "uavtb/render/thermal.h"
 
 #include <algorithm>
 #include <cmath>

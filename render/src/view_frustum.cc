@@ -1,4 +1,4 @@
-#include "view_frustum.h"
+#include "uavtb/render/view_frustum.h"
 
 #include <algorithm>
 #include <cmath>

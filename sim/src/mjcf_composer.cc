@@ -1,4 +1,4 @@
-#include "mjcf_composer.h"
+#include "uavtb/sim/mjcf_composer.h"
 
 #include <algorithm>
 #include <cmath>

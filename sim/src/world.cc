@@ -11,9 +11,9 @@
 #include <mutex>
 #include <regex>
 
-#include "mjcf_composer.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/core/log.h"
+#include "uavtb/sim/mjcf_composer.h"
 
 namespace uavtb::sim {
 namespace {

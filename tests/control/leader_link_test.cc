@@ -1,9 +1,9 @@
-#include "uavtb/control/leader_link.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "uavtb/control/leader_select.h"
+#include "uavtb/control/radio_link.h"
 #include "uavtb/core/frames.h"
 
 namespace uavtb::control {
@@ -78,8 +78,10 @@ LeaderEstimate In(TrackState s, double x) {
 }
 
 TEST(LeaderLinkTest, BothPrefersFreshInformation) {
-  const auto vision_tracked = In(TrackState::kTracked, 1), vision_coasting = In(TrackState::kCoasting, 2);
-  const auto radio_tracked = In(TrackState::kTracked, 3), radio_coasting = In(TrackState::kCoasting, 4);
+  const auto vision_tracked = In(TrackState::kTracked, 1),
+             vision_coasting = In(TrackState::kCoasting, 2);
+  const auto radio_tracked = In(TrackState::kTracked, 3),
+             radio_coasting = In(TrackState::kCoasting, 4);
   EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_tracked, radio_tracked).p_world.x(), 1);
   EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_coasting, radio_tracked).p_world.x(), 3);
   EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_coasting, radio_coasting).p_world.x(), 2);

@@ -9,69 +9,39 @@
 #include <string>
 #include <vector>
 
+#include "support/world_renderer.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/sim/airframes.h"
 
 namespace uavtb::render {
 namespace {
 
-class AirframeRenderTest : public ::testing::Test {
- protected:
+class AirframeRenderTest : public uavtb::testing::WorldRendererSuite<AirframeRenderTest> {
+ public:
   // A 1.5 m Cessna-like leader 20 m below the follower's belly camera (its
   // wings are thinner than a pixel edge-on), and a tower camera 20 m to its
   // right looking at it, larger than the belly camera (so the off-screen
   // buffer must have been sized for it).
-  static void SetUpTestSuite() {
-    sim::WorldSpec spec;
-    spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
-    spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
-    sim::VehicleSpec leader;
-    leader.name = "leader";
-    leader.start_pos = Vec3(20, 0, 30);
+  static sim::WorldSpec Spec() {
+    sim::WorldSpec spec = uavtb::testing::OpenFieldSpec();
+    sim::VehicleSpec leader = uavtb::testing::Quadrotor("leader", Vec3(20, 0, 30));
     leader.airframe = sim::AirframeSkin{"cessna_like", 1.5};
-    sim::VehicleSpec follower;
-    follower.name = "follower";
-    follower.start_pos = Vec3(20, 0, 50.25);
-    sim::CameraMount belly;
-    belly.name = "belly";
+    sim::CameraMount belly = uavtb::testing::Camera("belly", 320, 240);
     belly.pos_body = Vec3(0, 0, -0.25);  // below the skids
     belly.rpy_deg = Vec3(0, -90, 0);     // straight down, image up = body +x
-    belly.width = 320;
-    belly.height = 240;
-    follower.cameras = {belly};
-    spec.vehicles = {leader, follower};
+    spec.vehicles = {leader, uavtb::testing::Quadrotor("follower", Vec3(20, 0, 50.25), {belly})};
     spec.world_cameras = {{"tower", Vec3(20, -20, 30), Vec3(0, 0, 90), 40.0, 480, 360}};
-    StatusOr<std::unique_ptr<sim::World>> world = sim::World::Create(spec);
-    ASSERT_TRUE(world.ok()) << world.status().message();
-    world_ = std::move(world).value().release();
-    StatusOr<std::unique_ptr<Renderer>> renderer = Renderer::Create(*world_);
-    ASSERT_TRUE(renderer.ok()) << renderer.status().message();
-    renderer_ = std::move(renderer).value().release();
+    return spec;
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete world_;
-  }
-  void SetUp() override {
-    ASSERT_NE(renderer_, nullptr);
-    warnings_before_ = sim::MujocoWarningCount();
-  }
-  void TearDown() override { EXPECT_EQ(sim::MujocoWarningCount(), warnings_before_); }
 
+ protected:
   static const ObjectLabel* Find(const GroundTruth& truth, const std::string& name) {
     for (const ObjectLabel& label : truth.labels) {
       if (label.name == name) return &label;
     }
     return nullptr;
   }
-
-  static sim::World* world_;
-  static Renderer* renderer_;
-  int warnings_before_ = 0;
 };
-
-sim::World* AirframeRenderTest::world_ = nullptr;
-Renderer* AirframeRenderTest::renderer_ = nullptr;
 
 TEST_F(AirframeRenderTest, SkinnedLeaderIsSegmentedWithItsLabelIdAndSize) {
   RenderRequest request;

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "mj_test_util.h"
-#include "scene_renderer.h"
-#include "thermal.h"
+#include "support/mujoco.h"
+#include "support/world_renderer.h"
 #include "uavtb/render/renderer.h"
+#include "uavtb/render/scene_renderer.h"
+#include "uavtb/render/thermal.h"
 
 namespace uavtb::render::internal {
 namespace {
@@ -440,41 +441,17 @@ namespace {
 // the same height: the camera sees the leader's rear, its motors under the
 // rotor discs and its canopy above the hull, against sky above and ground
 // below the horizon.
-class IrWorldTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    sim::WorldSpec spec;
-    spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
-    spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
-    sim::VehicleSpec leader;
-    leader.name = "leader";
-    leader.start_pos = Vec3(1.5, 0, 30);
-    sim::VehicleSpec follower;
-    follower.name = "follower";
-    follower.start_pos = Vec3(0, 0, 30);
-    sim::CameraMount nose;
-    nose.name = "nose";
-    nose.width = 640;
-    nose.height = 480;
-    follower.cameras = {nose};
-    spec.vehicles = {leader, follower};
-    StatusOr<std::unique_ptr<sim::World>> world = sim::World::Create(spec);
-    ASSERT_TRUE(world.ok()) << world.status().message();
-    world_ = std::move(world).value().release();
-    StatusOr<std::unique_ptr<Renderer>> renderer = Renderer::Create(*world_);
-    ASSERT_TRUE(renderer.ok()) << renderer.status().message();
-    renderer_ = std::move(renderer).value().release();
+class IrWorldTest : public uavtb::testing::WorldRendererSuite<IrWorldTest> {
+ public:
+  static sim::WorldSpec Spec() {
+    sim::WorldSpec spec = uavtb::testing::OpenFieldSpec();
+    spec.vehicles = {uavtb::testing::Quadrotor("leader", Vec3(1.5, 0, 30)),
+                     uavtb::testing::Quadrotor("follower", Vec3(0, 0, 30),
+                                               {uavtb::testing::Camera("nose", 640, 480)})};
+    return spec;
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete world_;
-  }
-  void SetUp() override {
-    ASSERT_NE(renderer_, nullptr);
-    warnings_before_ = sim::MujocoWarningCount();
-  }
-  void TearDown() override { EXPECT_EQ(sim::MujocoWarningCount(), warnings_before_); }
 
+ protected:
   // Pixel where the nose camera sees a point given in the leader's body frame.
   static cv::Point Pixel(const Vec3& p_leader) {
     const mjData* d = world_->data();
@@ -502,14 +479,7 @@ class IrWorldTest : public ::testing::Test {
     std::nth_element(values.begin(), values.begin() + 4, values.end());
     return values[4];
   }
-
-  static sim::World* world_;
-  static Renderer* renderer_;
-  int warnings_before_ = 0;
 };
-
-sim::World* IrWorldTest::world_ = nullptr;
-Renderer* IrWorldTest::renderer_ = nullptr;
 
 TEST_F(IrWorldTest, TheComposedModelCarriesEveryVehiclesTemperatures) {
   StatusOr<internal::ThermalTable> table = internal::ThermalTable::FromModel(world_->model());

@@ -1,4 +1,4 @@
-#include "pixel_convert.h"
+#include "uavtb/render/pixel_convert.h"
 
 #include <gtest/gtest.h>
 

@@ -9,58 +9,29 @@
 #include <memory>
 #include <string>
 
+#include "support/world_renderer.h"
+
 namespace uavtb::render {
 namespace {
 
-class RendererTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    sim::WorldSpec spec;
-    spec.world_file = std::string(UAVTB_SOURCE_DIR) + "/worlds/open_field.xml";
-    spec.vehicle_template = std::string(UAVTB_SOURCE_DIR) + "/worlds/quadrotor.xml";
-    sim::VehicleSpec leader;
-    leader.name = "leader";
-    leader.start_pos = Vec3(20, 0, 30);
-    sim::VehicleSpec follower;
-    follower.name = "follower";
-    follower.start_pos = Vec3(0, 0, 30);
-    sim::CameraMount nose;
-    nose.name = "nose";
-    nose.width = 320;
-    nose.height = 240;
-    follower.cameras = {nose};
-    spec.vehicles = {leader, follower};
-    StatusOr<std::unique_ptr<sim::World>> world = sim::World::Create(spec);
-    ASSERT_TRUE(world.ok()) << world.status().message();
-    world_ = std::move(world).value().release();
-    StatusOr<std::unique_ptr<Renderer>> renderer = Renderer::Create(*world_);
-    ASSERT_TRUE(renderer.ok()) << renderer.status().message();
-    renderer_ = std::move(renderer).value().release();
+class RendererTest : public uavtb::testing::WorldRendererSuite<RendererTest> {
+ public:
+  static sim::WorldSpec Spec() {
+    sim::WorldSpec spec = uavtb::testing::OpenFieldSpec();
+    spec.vehicles = {uavtb::testing::Quadrotor("leader", Vec3(20, 0, 30)),
+                     uavtb::testing::Quadrotor("follower", Vec3(0, 0, 30),
+                                               {uavtb::testing::Camera("nose", 320, 240)})};
+    return spec;
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete world_;
-  }
-  void SetUp() override {
-    ASSERT_NE(renderer_, nullptr);
-    warnings_before_ = sim::MujocoWarningCount();
-  }
-  void TearDown() override { EXPECT_EQ(sim::MujocoWarningCount(), warnings_before_); }
 
+ protected:
   static const ObjectLabel* Find(const GroundTruth& truth, const std::string& name) {
     for (const ObjectLabel& label : truth.labels) {
       if (label.name == name) return &label;
     }
     return nullptr;
   }
-
-  static sim::World* world_;
-  static Renderer* renderer_;
-  int warnings_before_ = 0;
 };
-
-sim::World* RendererTest::world_ = nullptr;
-Renderer* RendererTest::renderer_ = nullptr;
 
 TEST_F(RendererTest, LeaderIsLabelledAheadOfTheFollower) {
   RenderRequest request;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "mj_test_util.h"
-#include "scene_renderer.h"
+#include "support/mujoco.h"
 #include "uavtb/core/frames.h"
+#include "uavtb/render/scene_renderer.h"
 
 namespace uavtb::render::internal {
 

@@ -3,4 +3,3 @@ uavtb_add_test(sim_test
           flight_test.cc world_test.cc worlds_test.cc environment_test.cc
   LIBS uavtb_sim mujoco::mujoco
   LABELS unit)
-target_include_directories(sim_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "mjcf_composer.h"
 #include "sim_test_util.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/sim/airframes.h"
+#include "uavtb/sim/mjcf_composer.h"
 
 namespace uavtb::sim {
 namespace {

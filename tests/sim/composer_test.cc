@@ -2,9 +2,9 @@
 // that name the file at fault.
 #include <mujoco/mujoco.h>
 
-#include "mjcf_composer.h"
 #include "sim_test_util.h"
 #include "uavtb/core/frames.h"
+#include "uavtb/sim/mjcf_composer.h"
 
 namespace uavtb::sim {
 namespace {

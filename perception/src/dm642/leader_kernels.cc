@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "bgsub/ego_warp.h"
-#include "leader_moments_pipeline_internal.h"
 #include "uavtb/perception/dm642/bgsub.h"
 #include "uavtb/perception/dm642/components.h"
 #include "uavtb/perception/dm642/coverage.h"
 #include "uavtb/perception/dm642/morphology.h"
+#include "uavtb/perception/pipeline/leader_moments_internal.h"
 
 namespace uavtb::perception {
 namespace {
@@ -90,12 +90,10 @@ const std::array<uint32_t, 256>& Reciprocals() {
 
 // The blob of the components `group` (labels of l.runs): membership over
 // the group's box grown by 3 px, then dm642_blob_coverage.
-LeaderSilhouette MakeBlob(const cv::Mat& diff, const Labelled& l,
-                          const std::vector<int>& group, const cv::Rect& group_box,
-                          cv::Point origin) {
+LeaderSilhouette MakeBlob(const cv::Mat& diff, const Labelled& l, const std::vector<int>& group,
+                          const cv::Rect& group_box, cv::Point origin) {
   LeaderSilhouette blob;
-  const cv::Rect roi =
-      (group_box + cv::Size(6, 6) - cv::Point(3, 3)) & cv::Rect({}, diff.size());
+  const cv::Rect roi = (group_box + cv::Size(6, 6) - cv::Point(3, 3)) & cv::Rect({}, diff.size());
   if (roi.width > 1024 || roi.height > 1024) return blob;  // beyond dm642_blob_coverage's domain
   cv::Mat member(roi.size(), CV_8UC1, cv::Scalar(0));
   std::vector<bool> in_group(l.boxes.size(), false);

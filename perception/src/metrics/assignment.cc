@@ -1,4 +1,4 @@
-#include "metrics/assignment.h"
+#include "uavtb/perception/metrics/assignment.h"
 
 #include <algorithm>
 #include <cmath>

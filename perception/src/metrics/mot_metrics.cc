@@ -12,7 +12,7 @@
 #include <string_view>
 #include <utility>
 
-#include "metrics/assignment.h"
+#include "uavtb/perception/metrics/assignment.h"
 
 namespace uavtb::perception {
 namespace {

@@ -11,19 +11,20 @@
 
 #include "uavtb/control/formation_controller.h"
 #include "uavtb/control/gimbal.h"
-#include "uavtb/control/leader_link.h"
+#include "uavtb/control/leader_select.h"
+#include "uavtb/control/radio_link.h"
 #include "uavtb/core/types.h"
-#include "uavtb/perception/leader_moments_pipeline.h"
-#include "uavtb/perception/pipeline.h"
-#include "uavtb/render/renderer.h"
+#include "uavtb/perception/pipeline/leader_moments_pipeline.h"
+#include "uavtb/perception/pipeline/pipeline.h"
 #include "uavtb/render/inject/lens_distortion.h"
 #include "uavtb/render/inject/motion_blur.h"
 #include "uavtb/render/inject/noise.h"
 #include "uavtb/render/inject/occlusion.h"
 #include "uavtb/render/inject/photometric.h"
 #include "uavtb/render/inject/sensor.h"
-#include "uavtb/render/inject/timing.h"
 #include "uavtb/render/inject/subframe_blur.h"
+#include "uavtb/render/inject/timing.h"
+#include "uavtb/render/renderer.h"
 #include "uavtb/sim/autopilot.h"
 #include "uavtb/sim/world.h"
 
@@ -71,23 +72,20 @@ struct LeaderMomentsConfig {
 struct PerceptionConfig {
   std::string pipeline = "color_blob";  // color_blob | leader_moments
   double latency_ms = 30.0;             // declared compute latency
-  std::string target;  // vehicle the pipeline looks for (labels/metrics only)
+  std::string target;                   // vehicle the pipeline looks for (labels/metrics only)
   perception::ColorBlobPipelineOptions color_blob;
   LeaderMomentsConfig leader_moments;
 };
 
 // The options of one injector type (docs/injectors.md); the alternative held
 // says which injector it is.
-using InjectorOptions =
-    std::variant<render::GaussianNoiseOptions, render::SpeckleNoiseOptions,
-                 render::PoissonNoiseOptions, render::MotionBlurOptions,
-                 render::ExposureBlurOptions, render::RollingShutterOptions,
-                 render::DefocusOptions, render::LensDistortionOptions, render::VignettingOptions,
-                 render::GammaExposureOptions, render::IlluminationChangeOptions,
-                 render::JpegOptions,
-                 render::DeadPixelsOptions, render::FixedPatternNoiseOptions,
-                 render::OcclusionOptions, render::FrameDropOptions, render::FrameFreezeOptions,
-                 render::LatencyJitterOptions>;
+using InjectorOptions = std::variant<
+    render::GaussianNoiseOptions, render::SpeckleNoiseOptions, render::PoissonNoiseOptions,
+    render::MotionBlurOptions, render::ExposureBlurOptions, render::RollingShutterOptions,
+    render::DefocusOptions, render::LensDistortionOptions, render::VignettingOptions,
+    render::GammaExposureOptions, render::IlluminationChangeOptions, render::JpegOptions,
+    render::DeadPixelsOptions, render::FixedPatternNoiseOptions, render::OcclusionOptions,
+    render::FrameDropOptions, render::FrameFreezeOptions, render::LatencyJitterOptions>;
 
 // One entry of a camera's injector chain: its type and options, applied in
 // list order to every frame of the camera.
@@ -113,8 +111,9 @@ struct CameraConfig {
 struct ControllerConfig {
   std::string type = "formation";
   std::string vehicle;  // the vehicle it flies
-  std::string camera;   // camera whose perception feeds it ("nose" on that vehicle); empty: radio only
-  std::string leader;   // the vehicle it follows (the camera's target, or the radio's sender)
+  std::string
+      camera;  // camera whose perception feeds it ("nose" on that vehicle); empty: radio only
+  std::string leader;  // the vehicle it follows (the camera's target, or the radio's sender)
   double rate_hz = 50.0;
   control::FormationOptions formation;
   // What it follows: the camera's estimate, the leader's radio messages, or both.
@@ -150,7 +149,7 @@ struct OutputConfig {
 struct Scenario {
   std::filesystem::path source;  // the file it came from ("<default>" if compiled in)
   std::string name;
-  std::string description;  // free text, for people (optional)
+  std::string description;        // free text, for people (optional)
   std::vector<std::string> tags;  // e.g. "slow": `uavtb regress --skip-tag slow` leaves it out
   std::uint64_t seed = 1;
   std::vector<std::uint64_t> seeds;  // optional list for regression runs

@@ -16,7 +16,7 @@
 
 #include "uavtb/core/status.h"
 #include "uavtb/perception/bgsub/background_subtractor.h"
-#include "uavtb/perception/leader_moments_pipeline.h"
+#include "uavtb/perception/pipeline/leader_moments_pipeline.h"
 #include "uavtb/perception/pose/pose_table.h"
 #include "uavtb/perception/track/mean_shift_tracker.h"
 

@@ -1,0 +1,29 @@
+// Scenario keys of the leader_moments pipeline (a camera's perception block)
+// and of a formation controller's leader link (source, radio, gimbal),
+// private to the loader (docs/scenarios.md). Problems go to the node's
+// document, as everywhere in the loader.
+#pragma once
+
+#include <filesystem>
+
+#include "uavtb/scenarios/config/yaml_reader.h"
+#include "uavtb/scenarios/scenario.h"
+
+namespace uavtb::scenarios {
+
+// Keys a perception block may hold for pipeline leader_moments, beyond
+// pipeline, latency_ms, target and tracker (which color_blob shares).
+const yaml_reader::Keys& LeaderMomentsKeys();
+
+// Reads the leader_moments keys of perception block `m` into `out`. A table
+// file (`db: PATH`, relative to `base_dir`) is loaded to check that its
+// vectors are the kind `identify` and `pose` ask for and that it holds the
+// leader's object.
+void ReadLeaderMoments(const yaml_reader::Map& m, const std::filesystem::path& base_dir,
+                       LeaderMomentsConfig& out);
+
+// `source`, `radio` and `gimbal` of controller `m` (`leader` and `camera`
+// are the loader's, since they name vehicles and cameras).
+void ReadLeaderLink(const yaml_reader::Map& m, ControllerConfig& out);
+
+}  // namespace uavtb::scenarios
