@@ -29,9 +29,16 @@ using uavtb::scenarios::Scenario;
 
 constexpr int kExitPass = 0, kExitFail = 1, kExitBadInput = 2, kExitInternal = 3;
 
-uavtb::StatusOr<Scenario> Load(const std::string& file) {
-  return file.empty() ? uavtb::scenarios::LoadDefaultScenario()
-                      : uavtb::scenarios::LoadScenarioFile(file);
+// The scenario file (the default scenario if none), with its --set overrides.
+uavtb::StatusOr<Scenario> Load(const std::string& file, const std::vector<std::string>& sets = {}) {
+  std::vector<uavtb::scenarios::ScenarioOverride> overrides;
+  for (const std::string& text : sets) {
+    auto o = uavtb::scenarios::ParseOverride(text);
+    if (!o.ok()) return o.status();
+    overrides.push_back(o.value());
+  }
+  return file.empty() ? uavtb::scenarios::LoadDefaultScenario(overrides)
+                      : uavtb::scenarios::LoadScenarioFile(file, overrides);
 }
 
 void PrintSummary(const RunResult& r) {
@@ -49,8 +56,9 @@ void PrintSummary(const RunResult& r) {
   std::printf("  report: %s\n", (r.out_dir / "report.json").string().c_str());
 }
 
-int Run(const std::string& file, const uavtb::scenarios::RunOptions& options) {
-  auto scenario = Load(file);
+int Run(const std::string& file, const std::vector<std::string>& sets,
+        const uavtb::scenarios::RunOptions& options) {
+  auto scenario = Load(file, sets);
   if (!scenario.ok()) {
     std::cerr << "uavtb: " << scenario.status().message() << "\n";
     return kExitBadInput;
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
   std::string file, out;
   std::uint64_t seed = 0;
   bool no_video = false, no_plots = false, quiet = false;
+  std::vector<std::string> sets;
   CLI::App* run = app.add_subcommand(
       "run", "Run a scenario (the default leader/follower scenario if none is given)");
   run->add_option("scenario", file, "scenario YAML file")->check(CLI::ExistingFile);
@@ -181,12 +190,16 @@ int main(int argc, char** argv) {
   run->add_flag("--no-video", no_video, "do not write the camera video");
   run->add_flag("--no-plots", no_plots, "do not write PNG plots");
   run->add_flag("-q,--quiet", quiet, "no progress bar");
+  run->add_option("--set", sets,
+                  "change a scenario key, KEY=VALUE (repeatable; e.g. navigation.model=truth, "
+                  "docs/scenarios.md, Overrides)");
 
   std::string check_file;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", check_file, "scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
+  validate->add_option("--set", sets, "change a scenario key, KEY=VALUE (repeatable)");
 
   std::string chain_file;
   uavtb::workflows::InjectImageOptions inject_options;
@@ -300,7 +313,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*validate) {
-      auto scenario = uavtb::scenarios::LoadScenarioFile(check_file);
+      auto scenario = Load(check_file, sets);
       if (!scenario.ok()) {
         std::cerr << "uavtb: " << scenario.status().message() << "\n";
         return kExitBadInput;
@@ -348,7 +361,7 @@ int main(int argc, char** argv) {
     options.video = !no_video;
     options.plots = !no_plots;
     options.progress = !quiet && ::isatty(STDERR_FILENO);
-    return Run(file, options);
+    return Run(file, sets, options);
   } catch (const std::exception& e) {
     std::cerr << "uavtb: internal error: " << e.what() << "\n";
     return kExitInternal;

@@ -100,8 +100,7 @@ void BM_LeaderPipeline(benchmark::State& state) {
   const uavtb::Vec3 expected(20, 0, 0);
   // Acquire first: the measured frames are tracked ones.
   for (int k = 0; k < 8; ++k) {
-    pipeline->SetExpectedLeader(expected);
-    pipeline->Process(f.frames[k], ego);
+    pipeline->ProcessFrame(f.frames[k], ego, expected);
   }
   if (!pipeline->tracking()) state.SkipWithError("the leader was not acquired");
   std::array<double, perception::kLeaderStageCount> sum{};
@@ -111,8 +110,7 @@ void BM_LeaderPipeline(benchmark::State& state) {
   for (auto _ : state) {
     uavtb::render::Frame frame = f.frames[k];  // shares the pixels
     frame.stamp = uavtb::FromSeconds(static_cast<double>(tick++) / 15.0);
-    pipeline->SetExpectedLeader(expected);
-    benchmark::DoNotOptimize(pipeline->Process(frame, ego));
+    benchmark::DoNotOptimize(pipeline->ProcessFrame(frame, ego, expected));
     for (int s = 0; s < perception::kLeaderStageCount; ++s) sum[s] += pipeline->last_stage_ms()[s];
     ++n;
     k = (k + 1) % static_cast<int>(f.frames.size());

@@ -58,7 +58,7 @@ void RunPipeline(benchmark::State& state, render::Frame frame, bool expect_detec
   ego.p_world = Vec3(0, 0, 30);
   for (auto _ : state) {
     frame.stamp += 66'000;
-    const perception::LeaderEstimate est = pipeline->Process(frame, ego);
+    const perception::LeaderEstimate est = pipeline->ProcessFrame(frame, ego);
     benchmark::DoNotOptimize(est);
   }
   if (pipeline->last_detections().empty() == expect_detection) {

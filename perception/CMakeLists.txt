@@ -10,6 +10,7 @@ add_library(uavtb_perception
   src/identify/moment_signature.cc
   src/metrics/assignment.cc
   src/metrics/coco_eval.cc
+  src/metrics/mot_file.cc
   src/metrics/mot_metrics.cc
   src/moments/moments.cc
   src/moments/radial.cc
@@ -59,7 +60,8 @@ endif()
 # images to the kernels: host code on top of uavtb_perception.
 add_library(uavtb_dm642_host STATIC src/dm642/zernike_tables.cc src/dm642/timing_model.cc
                                     src/dm642/leader_kernels.cc src/dm642/leader_mean_shift.cc
-                                    src/dm642/leader_pose_table.cc)
+                                    src/dm642/leader_pose_table.cc
+                                    src/dm642/timed_pipeline.cc)
 target_include_directories(uavtb_dm642_host PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(uavtb_dm642_host PUBLIC uavtb_dm642 uavtb_core uavtb_perception
                                        PRIVATE opencv_imgproc uavtb_warnings)

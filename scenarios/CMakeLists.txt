@@ -15,6 +15,7 @@ add_library(uavtb_scenarios
   src/build/builder.cc
   src/build/dm642_latency.cc
   src/build/leader_tables.cc
+  src/build/stage_registry.cc
   src/config/chain_file.cc
   src/config/injector_registry.cc
   src/config/loader.cc
@@ -23,6 +24,8 @@ add_library(uavtb_scenarios
   src/config/loader_controllers.cc
   src/config/loader_environment.cc
   src/config/loader_perception.cc
+  src/config/loader_vehicles.cc
+  src/config/overrides.cc
   src/config/yaml_reader.cc
   src/output/injection_records.cc
   src/output/plot.cc
@@ -30,13 +33,17 @@ add_library(uavtb_scenarios
   src/output/progress_bar.cc
   src/output/run_plots.cc
   src/output/video.cc
+  src/run/bus.cc
+  src/run/camera_stages.cc
+  src/run/control_stages.cc
   src/run/metrics.cc
   src/run/probe.cc
+  src/run/record_stage.cc
   src/run/recorder.cc
   src/run/report_json.cc
   src/run/runner.cc
-  src/run/runner_link.cc
-  src/run/scheduler.cc)
+  src/run/scheduler.cc
+  src/run/vehicle_stages.cc)
 target_include_directories(uavtb_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(uavtb_scenarios PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}"

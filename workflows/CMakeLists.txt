@@ -6,6 +6,8 @@ add_library(uavtb_workflows
   src/common/process_pool.cc
   src/datagen/datagen.cc
   src/datagen/dataset.cc
+  src/datagen/draws.cc
+  src/datagen/samplers.cc
   src/datagen/sequence.cc
   src/datagen/spec.cc
   src/leader_paper/databases.cc
@@ -14,7 +16,9 @@ add_library(uavtb_workflows
   src/leader_paper/eval_chart.cc
   src/leader_paper/eval_query.cc
   src/leader_paper/eval_tables.cc
+  src/regress/baseline.cc
   src/regress/regress.cc
+  src/regress/reports.cc
   src/tools/gallery.cc
   src/tools/inject.cc
   src/tune/batch.cc

@@ -40,6 +40,19 @@ Status NavigationOptions::Validate() const {
   return Status::Ok();
 }
 
+namespace {
+
+// The biases' deviations per axis (x, y, z; roll, pitch, heading).
+Vec3 PositionBiasSigma(const NavigationOptions& o) {
+  return Vec3(o.position_bias_sigma_m, o.position_bias_sigma_m, o.vertical_bias_sigma_m);
+}
+Vec3 AttitudeBiasSigmaRad(const NavigationOptions& o) {
+  return DegToRad(1.0) *
+         Vec3(o.attitude_bias_sigma_deg, o.attitude_bias_sigma_deg, o.heading_bias_sigma_deg);
+}
+
+}  // namespace
+
 const char* NavigationModelName(NavigationOptions::Model model) {
   return model == NavigationOptions::Model::kTruth ? "truth" : "gnss_ins";
 }
@@ -52,13 +65,17 @@ Navigation::Navigation(const NavigationOptions& options, std::uint64_t seed,
       fix_period_(std::max<Tick>(step, static_cast<Tick>(std::llround(1e6 / options.rate_hz)))),
       latency_(static_cast<Tick>(std::llround(options.latency_ms * 1e3 / step)) * step) {
   if (opt_.model == NavigationOptions::Model::kTruth) return;
-  // The biases start from their stationary distribution.
-  const Vec3 bias_sigma(opt_.position_bias_sigma_m, opt_.position_bias_sigma_m,
-                        opt_.vertical_bias_sigma_m);
-  const Vec3 att_sigma(opt_.attitude_bias_sigma_deg, opt_.attitude_bias_sigma_deg,
-                       opt_.heading_bias_sigma_deg);
-  for (int i = 0; i < 3; ++i) bias_p_[i] = rng_.Normal(0.0, bias_sigma[i]);
-  for (int i = 0; i < 3; ++i) bias_att_[i] = DegToRad(rng_.Normal(0.0, att_sigma[i]));
+  // The biases start from their stationary distribution: b ~ N(0, sigma),
+  // b' ~ N(0, sigma / tau), independent.
+  const Vec3 bias_sigma = PositionBiasSigma(opt_), att_sigma = AttitudeBiasSigmaRad(opt_);
+  for (int i = 0; i < 3; ++i) {
+    bias_p_[i] = rng_.Normal(0.0, bias_sigma[i]);
+    bias_p_rate_[i] = rng_.Normal(0.0, bias_sigma[i] / opt_.position_bias_tau_s);
+  }
+  for (int i = 0; i < 3; ++i) {
+    bias_att_[i] = rng_.Normal(0.0, att_sigma[i]);
+    bias_att_rate_[i] = rng_.Normal(0.0, att_sigma[i] / opt_.attitude_bias_tau_s);
+  }
 }
 
 bool Navigation::InOutage(Tick now) const {
@@ -68,28 +85,41 @@ bool Navigation::InOutage(Tick now) const {
   return std::fmod(t, opt_.dropout_every_s) < opt_.dropout_s;
 }
 
-void Navigation::Fix(Tick now, double dt_s) {
-  // b' = a b + sigma sqrt(1 - a^2) n, a = exp(-dt / tau): a stationary
-  // first-order Gauss-Markov process sampled at the fixes.
-  const double a_p = std::exp(-dt_s / opt_.position_bias_tau_s);
-  const double a_att = std::exp(-dt_s / opt_.attitude_bias_tau_s);
-  const Vec3 bias_sigma(opt_.position_bias_sigma_m, opt_.position_bias_sigma_m,
-                        opt_.vertical_bias_sigma_m);
-  const Vec3 att_sigma(opt_.attitude_bias_sigma_deg, opt_.attitude_bias_sigma_deg,
-                       opt_.heading_bias_sigma_deg);
-  const Vec3 white_p(opt_.position_sigma_m, opt_.position_sigma_m, opt_.vertical_sigma_m);
+namespace {
+
+// One step of a critically damped second-order Gauss-Markov process,
+//   b'' + 2 w b' + w^2 b = sqrt(q) n(t),  w = 1 / tau,  q = 4 w^3 sigma^2,
+// whose stationary deviation is sigma (and its derivative's sigma w);
+// semi-implicit Euler, dt << tau.
+void SecondOrderStep(double& b, double& rate, double sigma, double tau, double dt, double n) {
+  const double w = 1.0 / tau;
+  rate += (-2 * w * rate - w * w * b) * dt + std::sqrt(4 * w * w * w * sigma * sigma * dt) * n;
+  b += rate * dt;
+}
+
+}  // namespace
+
+// One physics step of the biases.
+void Navigation::Propagate() {
+  const double dt = ToSeconds(step_);
+  const Vec3 bias_sigma = PositionBiasSigma(opt_), att_sigma = AttitudeBiasSigmaRad(opt_);
   for (int i = 0; i < 3; ++i) {
-    bias_p_[i] = a_p * bias_p_[i] + bias_sigma[i] * std::sqrt(1 - a_p * a_p) * rng_.Normal();
+    SecondOrderStep(bias_p_[i], bias_p_rate_[i], bias_sigma[i], opt_.position_bias_tau_s, dt,
+                    rng_.Normal());
   }
+  for (int i = 0; i < 3; ++i) {
+    SecondOrderStep(bias_att_[i], bias_att_rate_[i], att_sigma[i], opt_.attitude_bias_tau_s, dt,
+                    rng_.Normal());
+  }
+  if (was_out_) drift_p_ += drift_v_ * dt;
+}
+
+// A new solution: its white errors, and the start or end of an outage.
+void Navigation::Fix(Tick now) {
+  const Vec3 white_p(opt_.position_sigma_m, opt_.position_sigma_m, opt_.vertical_sigma_m);
   for (int i = 0; i < 3; ++i) noise_p_[i] = rng_.Normal(0.0, white_p[i]);
   for (int i = 0; i < 3; ++i) noise_v_[i] = rng_.Normal(0.0, opt_.velocity_sigma);
-  for (int i = 0; i < 3; ++i) {
-    bias_att_[i] = a_att * bias_att_[i] +
-                   DegToRad(att_sigma[i]) * std::sqrt(1 - a_att * a_att) * rng_.Normal();
-  }
   for (int i = 0; i < 3; ++i) noise_att_[i] = DegToRad(rng_.Normal(0.0, opt_.attitude_sigma_deg));
-  // GNSS outage: the inertial solution drifts with a velocity error drawn at
-  // its start; the fix that ends it removes the drift.
   const bool out = InOutage(now);
   if (out && !was_out_) {
     drift_v_ = Vec3(rng_.Normal(0.0, opt_.dropout_drift_mps),
@@ -104,11 +134,11 @@ VehicleState Navigation::Update(Tick now, const VehicleState& truth) {
   history_.push_back(truth);
   while (static_cast<Tick>(history_.size() - 1) * step_ > latency_) history_.pop_front();
   const VehicleState& seen = history_.front();  // the state `latency` ago (or the first)
+  if (last_fix_ >= 0) Propagate();
   if (last_fix_ < 0 || now - last_fix_ >= fix_period_) {
-    Fix(now, last_fix_ < 0 ? 0.0 : ToSeconds(now - last_fix_));
+    Fix(now);
     last_fix_ = now;
   }
-  if (was_out_) drift_p_ += drift_v_ * ToSeconds(step_);
   VehicleState est = seen;
   est.stamp = now;
   est.p_world = seen.p_world + bias_p_ + noise_p_ + drift_p_;

@@ -345,7 +345,7 @@ int World::VehicleIndex(const std::string& name) const {
   return -1;
 }
 
-VehicleState World::EgoState(int v) const {
+VehicleState World::TrueState(int v) const {
   const VehicleHandles& h = handles_[v];
   const mjtNum* qpos = data_->qpos + h.qpos_adr;
   const mjtNum* qvel = data_->qvel + h.qvel_adr;

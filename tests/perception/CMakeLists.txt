@@ -4,8 +4,11 @@ uavtb_add_test(perception_test
   LIBS uavtb_perception uavtb_test_support opencv_imgproc
   LABELS unit)
 # Image moments: raw/central, Hu, complex radial and Zernike invariants.
-uavtb_add_test(moments_test SOURCES moments/moments_test.cc LIBS uavtb_perception uavtb_test_support
-  opencv_imgproc LABELS unit)
+uavtb_add_test(moments_test
+  SOURCES moments/moments_test.cc moments/hu_test.cc moments/tilt_test.cc moments/radial_test.cc
+          moments/zernike_test.cc
+  LIBS uavtb_perception uavtb_test_support opencv_imgproc
+  LABELS unit)
 # Ego-motion stabiliser and background subtraction.
 uavtb_add_test(stabilize_test SOURCES stabilize/stabilize_test.cc bgsub/bgsub_test.cc
   LIBS uavtb_perception uavtb_test_support opencv_imgproc LABELS unit)

@@ -9,11 +9,13 @@ uavtb_add_test(render_test
 # inject_test: camera-effect injectors through their public factories; the
 # motion kernels are checked against literal fspecial('motion') values.
 uavtb_add_test(inject_test
-  SOURCES inject_test.cc inject_photometric_test.cc inject_sensor_test.cc
-  LIBS uavtb_render opencv_imgproc LABELS unit)
+  SOURCES inject_test.cc inject_defocus_test.cc inject_lens_distortion_test.cc
+          inject_exposure_test.cc inject_photometric_test.cc inject_sensor_test.cc
+          inject_occlusion_test.cc inject_timing_test.cc
+  LIBS uavtb_render uavtb_test_support opencv_imgproc LABELS unit)
 # Sub-frame injectors (exposure_blur, rolling_shutter) on a real World.
 uavtb_add_test(inject_subframe_test SOURCES inject_subframe_test.cc
   LIBS uavtb_render uavtb_test_support opencv_imgproc LABELS unit)
 # Infrared camera mode: apparent temperatures, sensor response, AGC.
-uavtb_add_test(ir_test SOURCES ir_test.cc LIBS uavtb_render uavtb_test_support opencv_imgproc
-  LABELS unit)
+uavtb_add_test(ir_test SOURCES ir_scene_test.cc ir_response_test.cc ir_world_test.cc
+  LIBS uavtb_render uavtb_test_support opencv_imgproc LABELS unit)

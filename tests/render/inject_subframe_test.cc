@@ -86,8 +86,7 @@ class SubframeTest : public ::testing::Test {
     for (int i = 0; i < world_->model()->na; ++i) d->act[i] = 0;
     for (int i = 0; i < world_->model()->nv; ++i) d->qvel[i] = 0;
     for (int i = 0; i < 10; ++i) world_->Step();
-    source_ = std::make_unique<WorldSubframeSource>(*world_, *renderer_, "cam/nose",
-                                                    ImageOnly());
+    source_ = std::make_unique<WorldSubframeSource>(*world_, *renderer_, "cam/nose", ImageOnly());
   }
 
   Frame RenderNow() {
@@ -147,8 +146,8 @@ TEST_F(SubframeTest, ExposureStreakMatchesTheTargetsImageMotion) {
 
   // One sub-frame per 2 ms physics step, and a coarser sampling.
   for (const auto& [exposure_ms, subframes] : {std::pair{60.0, 31}, {120.0, 61}, {120.0, 13}}) {
-    SCOPED_TRACE(testing::Message() << "exposure " << exposure_ms << " ms, " << subframes
-                                    << " sub-frames");
+    SCOPED_TRACE(::testing::Message()
+                 << "exposure " << exposure_ms << " ms, " << subframes << " sub-frames");
     const auto blur = CreateExposureBlur({.exposure_ms = exposure_ms, .subframes = subframes});
     Frame frame = RenderNow();
     frame.image = frame.image.clone();
@@ -160,8 +159,8 @@ TEST_F(SubframeTest, ExposureStreakMatchesTheTargetsImageMotion) {
     // The streak is the lit span less the target's own width.
     const auto [b0, b1] = LitSpan(frame.image, row, 2);
     const double streak = (b1 - b0 + 1) - sharp_width;
-    const double expected =
-        TargetColumn(sharp.camera_model, t0 + exposure_ms / 1000) - TargetColumn(sharp.camera_model, t0);
+    const double expected = TargetColumn(sharp.camera_model, t0 + exposure_ms / 1000) -
+                            TargetColumn(sharp.camera_model, t0);
     EXPECT_GT(expected, 20);  // a streak worth measuring
     EXPECT_NEAR(streak, expected, 0.1 * expected);
     // The streak's brightness falls to 1/n at its ends, not to the sharp value.
@@ -223,8 +222,10 @@ TEST_F(SubframeTest, RollingShutterShearsAMovingTarget) {
     if (c0 < 0) continue;
     const double t = t0 + readout_ms / 1000 * (b + 0.5) / bands;
     // Band instants are rounded to the 2 ms step: allow its image motion.
-    const double step_px = TargetColumn(frame.camera_model, 0.002) - TargetColumn(frame.camera_model, 0);
-    EXPECT_NEAR(0.5 * (c0 + c1), TargetColumn(frame.camera_model, t), 1.0 + step_px) << "band " << b;
+    const double step_px =
+        TargetColumn(frame.camera_model, 0.002) - TargetColumn(frame.camera_model, 0);
+    EXPECT_NEAR(0.5 * (c0 + c1), TargetColumn(frame.camera_model, t), 1.0 + step_px)
+        << "band " << b;
     ++checked;
   }
   EXPECT_GE(checked, 2);

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/images.h"
 #include "uavtb/core/rng.h"
 #include "uavtb/render/inject/injector.h"
 #include "uavtb/render/inject/motion_blur.h"
@@ -81,7 +82,7 @@ TEST(MotionKernelTest, MatchesFspecialMotion) {
       {21, 16, 7, 21, kMotion21x16}, {3, 90, 3, 1, kMotion3x90}, {5, 135, 5, 5, kMotion5x135},
   };
   for (const KernelCase& k : cases) {
-    SCOPED_TRACE(testing::Message() << "LEN " << k.length << ", THETA " << k.angle_deg);
+    SCOPED_TRACE(::testing::Message() << "LEN " << k.length << ", THETA " << k.angle_deg);
     const cv::Mat h = MotionKernel(k.length, k.angle_deg);
     ASSERT_EQ(h.type(), CV_64F);
     ASSERT_EQ(h.rows, k.rows);
@@ -130,7 +131,7 @@ cv::Mat Apply(Injector& injector, Frame frame, std::uint64_t seed = 1) {
 TEST(NoiseTest, GaussianMatchesMeanAndVariance) {
   for (const double variance : {0.001, 0.01}) {
     for (const double mean : {0.0, 0.05}) {
-      SCOPED_TRACE(testing::Message() << "variance " << variance << ", mean " << mean);
+      SCOPED_TRACE(::testing::Message() << "variance " << variance << ", mean " << mean);
       const Frame in = FlatFrame(128);
       const auto injector = CreateGaussianNoise({.mean = mean, .variance = variance});
       cv::Mat diff;
@@ -144,7 +145,7 @@ TEST(NoiseTest, GaussianMatchesMeanAndVariance) {
 
 TEST(NoiseTest, SpeckleMatchesVarianceOfRelativeChange) {
   for (const double variance : {0.01, 0.04}) {
-    SCOPED_TRACE(testing::Message() << "variance " << variance);
+    SCOPED_TRACE(::testing::Message() << "variance " << variance);
     const Frame in = FlatFrame(128);
     const auto injector = CreateSpeckleNoise({.variance = variance});
     cv::Mat diff;
@@ -157,7 +158,7 @@ TEST(NoiseTest, SpeckleMatchesVarianceOfRelativeChange) {
 
 TEST(NoiseTest, PoissonVarianceEqualsMeanEqualsInput) {
   for (const int value : {10, 50, 200}) {
-    SCOPED_TRACE(testing::Message() << "value " << value);
+    SCOPED_TRACE(::testing::Message() << "value " << value);
     const auto injector = CreatePoissonNoise({});
     cv::Mat out;
     Apply(*injector, FlatFrame(value)).convertTo(out, CV_64F);
@@ -171,7 +172,7 @@ TEST(NoiseTest, PoissonVarianceEqualsMeanEqualsInput) {
 // against the Poisson pmf, within 5 standard errors.
 TEST(NoiseTest, PoissonFrequenciesFollowThePmf) {
   for (const int value : {1, 4, 30}) {
-    SCOPED_TRACE(testing::Message() << "value " << value);
+    SCOPED_TRACE(::testing::Message() << "value " << value);
     const cv::Mat out = Apply(*CreatePoissonNoise({}), FlatFrame(value));
     std::vector<double> count(256, 0);
     const cv::Mat flat = out.reshape(1, 1);
@@ -244,9 +245,7 @@ ChainResult RunChain(std::uint64_t seed, const std::string& camera) {
   return out;
 }
 
-bool SameImage(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
-}
+using uavtb::testing::SameImage;
 
 TEST(InjectorChainTest, SameSeedAndCameraGiveIdenticalImagesAndRecords) {
   const ChainResult a = RunChain(42, "follower/nose");

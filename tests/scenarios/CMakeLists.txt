@@ -1,6 +1,9 @@
 # The run engine: scenario files (config/), the closed loop (run/), its
 # outputs (output/).
-uavtb_add_test(scenario_loader_test SOURCES config/loader_test.cc LIBS uavtb_scenarios LABELS unit)
+uavtb_add_test(scenario_loader_test
+  SOURCES config/loader_test.cc config/loader_errors_test.cc config/loader_cameras_test.cc
+          config/loader_navigation_test.cc config/overrides_test.cc
+  LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scheduler_test SOURCES run/scheduler_test.cc LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scenario_run_test SOURCES run/run_test.cc LIBS uavtb_scenarios LABELS scenario)
 uavtb_add_test(metrics_test SOURCES run/metrics_test.cc LIBS uavtb_scenarios LABELS unit)

@@ -144,7 +144,7 @@ TEST_F(AirframeSkinTest, SkinnedVehicleFliesExactlyLikeThePlainOne) {
     plain->Step();
     skinned->Step();
   }
-  const VehicleState a = plain->EgoState(0), b = skinned->EgoState(0);
+  const VehicleState a = plain->TrueState(0), b = skinned->TrueState(0);
   EXPECT_GT((a.p_world - Vec3(0, 0, 30)).norm(), 0.1);
   EXPECT_NEAR((a.p_world - b.p_world).norm(), 0.0, 1e-9);
   EXPECT_NEAR(a.q_world_body.angularDistance(b.q_world_body), 0.0, 1e-9);

@@ -20,60 +20,18 @@
 #include <vector>
 
 #include "sim_test_util.h"
+#include "support/mujoco.h"
 
 namespace uavtb::sim {
 namespace {
 
 using testing::SourcePath;
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// Compiles MJCF text through MuJoCo's virtual file system. Compiler warnings
-// arrive in the error buffer of a model that still compiles: they land in
-// *error too, so callers expect it empty.
-ModelPtr LoadFromString(const std::string& xml, std::string* error) {
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  const char* kName = "model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
-    *error = "mj_makeEmptyFileVFS failed";
-    return nullptr;
-  }
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[vfs->nfile - 1]));
-  char buffer[1000] = "";
-  ModelPtr m(mj_loadXML(kName, vfs.get(), buffer, sizeof(buffer)));
-  mj_deleteVFS(vfs.get());
-  *error = buffer;
-  return m;
-}
-
+using uavtb::testing::DataPtr;
+using uavtb::testing::LoadModelFromString;
+using uavtb::testing::ModelPtr;
 // Fails a test on any warning MuJoCo sends to mju_user_warning.
-class AirframeTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    Warnings().clear();
-    previous_ = mju_user_warning;
-    mju_user_warning = [](const char* message) { Warnings().emplace_back(message); };
-  }
-  void TearDown() override {
-    mju_user_warning = previous_;
-    for (const std::string& w : Warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-  static std::vector<std::string>& Warnings() {
-    static std::vector<std::string> warnings;
-    return warnings;
-  }
-
- private:
-  void (*previous_)(const char*) = nullptr;
-};
+using AirframeTest = uavtb::testing::MujocoTest;
 
 // The minimal model of one airframe: its materials, the body on mocap, its IR
 // temperatures.
@@ -91,7 +49,7 @@ struct Compiled {
 Compiled Compile(const std::string& xml) {
   std::string error;
   Compiled c;
-  c.model = LoadFromString(xml, &error);
+  c.model = LoadModelFromString(xml, &error);
   EXPECT_TRUE(c.model) << error;
   EXPECT_EQ(error, "") << "compiler warning";
   if (!c.model) return c;

@@ -65,8 +65,8 @@ TEST_F(ComposerTest, TwoVehiclesCoexistWithPrefixedNames) {
   EXPECT_EQ(world->num_vehicles(), 2);
   EXPECT_EQ(world->VehicleIndex("follower"), 1);
   EXPECT_EQ(world->VehicleIndex("nobody"), -1);
-  EXPECT_NEAR(world->EgoState(0).p_world.x(), 10.0, 1e-9);
-  EXPECT_NEAR(YawOf(world->EgoState(1).q_world_body), DegToRad(90), 1e-9);
+  EXPECT_NEAR(world->TrueState(0).p_world.x(), 10.0, 1e-9);
+  EXPECT_NEAR(YawOf(world->TrueState(1).q_world_body), DegToRad(90), 1e-9);
 }
 
 TEST_F(ComposerTest, ObjectsAreLabelledVehiclesFirstWithAllTheirGeoms) {

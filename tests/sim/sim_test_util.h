@@ -93,10 +93,10 @@ inline FlightLog Fly(World& world, Autopilot& autopilot, double duration_s,
   const double t0 = ToSeconds(world.time());
   while (ToSeconds(world.time()) - t0 < duration_s - 1e-9) {
     if (before_step) before_step(ToSeconds(world.time()) - t0);
-    world.SetMotorCommands(0, autopilot.Update(world.EgoState(0), dt));
+    world.SetMotorCommands(0, autopilot.Update(world.TrueState(0), dt));
     world.Step();
     log.t_s.push_back(ToSeconds(world.time()) - t0);
-    log.state.push_back(world.EgoState(0));
+    log.state.push_back(world.TrueState(0));
   }
   return log;
 }

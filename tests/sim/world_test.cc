@@ -14,7 +14,7 @@ namespace {
 
 using testing::SimTest;
 
-// Free-joint velocities: EgoState reports v in the world frame and w in the
+// Free-joint velocities: TrueState reports v in the world frame and w in the
 // body frame. Checked against finite differences of the pose, with an
 // orientation for which the two frames differ.
 TEST_F(SimTest, EgoStateVelocityFramesMatchThePoseDerivative) {
@@ -33,11 +33,11 @@ TEST_F(SimTest, EgoStateVelocityFramesMatchThePoseDerivative) {
   d->qpos[4] = q0.x();
   d->qpos[5] = q0.y();
   d->qpos[6] = q0.z();
-  const VehicleState before = world->EgoState(0);
+  const VehicleState before = world->TrueState(0);
   EXPECT_NEAR((before.v_world - v_world).norm(), 0.0, 1e-12);
   EXPECT_NEAR((before.w_body - w_body).norm(), 0.0, 1e-12);
   world->Step();
-  const VehicleState after = world->EgoState(0);
+  const VehicleState after = world->TrueState(0);
   const double dt = ToSeconds(world->timestep());
   // q1 = q0 * exp(w_body dt): the increment is a body-frame rotation.
   const Eigen::AngleAxisd increment(before.q_world_body.conjugate() * after.q_world_body);
@@ -105,7 +105,7 @@ TEST_F(SimTest, DragDeceleratesAsModelled) {
   // Closed form of v' = -(a + b v) v / m: v(t) = a v0 / ((a + b v0) e^{a t/m} - b v0).
   const double a = p.drag_linear, b = p.drag_quadratic;
   const double v_expected = a * v0 / ((a + b * v0) * std::exp(a * t_s / p.mass_kg) - b * v0);
-  EXPECT_NEAR(world->EgoState(0).v_world.x(), v_expected, 0.02);
+  EXPECT_NEAR(world->TrueState(0).v_world.x(), v_expected, 0.02);
   EXPECT_LT(v_expected, 8.0) << "drag must be strong enough to matter";
 }
 
@@ -125,7 +125,7 @@ TEST_F(SimTest, MeanWindDragsAFreeBodyAlong) {
   while (ToSeconds(world->time()) < t_s - 1e-9) world->Step();
   const double a = p.drag_linear, b = p.drag_quadratic;
   const double u = a * u0 / ((a + b * u0) * std::exp(a * t_s / p.mass_kg) - b * u0);
-  EXPECT_NEAR(world->EgoState(0).v_world.x(), 4.0 - u, 0.02);
+  EXPECT_NEAR(world->TrueState(0).v_world.x(), 4.0 - u, 0.02);
   EXPECT_NEAR((world->wind_world() - calm_gusts.mean_world).norm(), 0.0, 1e-12);
 }
 
@@ -169,7 +169,7 @@ TEST_F(SimTest, SnapshotRestoreLeavesTheRunUnchanged) {
   a->SetVisible(1, false);
   a->SetMotorCommands(0, {8, 8, 8, 8});
   for (int i = 0; i < 25; ++i) a->Step();
-  EXPECT_NE(a->EgoState(0).p_world, b->EgoState(0).p_world);
+  EXPECT_NE(a->TrueState(0).p_world, b->TrueState(0).p_world);
   a->Restore(snapshot);
   EXPECT_EQ(a->time(), b->time());
   EXPECT_TRUE(a->visible(1));
@@ -190,7 +190,7 @@ TEST_F(SimTest, HoverThrustHoldsAnUncontrolledSpawnBriefly) {
   auto world = MakeWorld(SpecWith(testing::kFlatWorld));
   ASSERT_TRUE(world);
   for (int i = 0; i < 100; ++i) world->Step();
-  EXPECT_NEAR(world->EgoState(0).p_world.z(), 30.0, 1e-3);
+  EXPECT_NEAR(world->TrueState(0).p_world.z(), 30.0, 1e-3);
 }
 
 TEST(MujocoWarningTest, WarningsAreCountedAndLogged) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim_test_util.h"
+#include "support/mujoco.h"
 
 namespace uavtb::sim {
 namespace {
@@ -14,10 +15,7 @@ namespace {
 using testing::SimTest;
 using testing::SourcePath;
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using uavtb::testing::ModelPtr;
 
 ModelPtr LoadOpenField() {
   char error[1024] = "";

@@ -1,5 +1,6 @@
-// Test helpers for render tests: tiny MJCF models from strings, and a
-// fixture that fails on any MuJoCo warning (STYLE.md, MuJoCo habits).
+// MuJoCo in tests: the model and data deleters, tiny MJCF models from
+// strings, and a fixture that fails on any MuJoCo warning (STYLE.md, MuJoCo
+// habits).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace uavtb::render::testing {
+namespace uavtb::testing {
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -20,8 +21,9 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-// Compiles an MJCF string through MuJoCo's virtual file system; on failure
-// returns null and sets *error.
+// Compiles an MJCF string through MuJoCo's virtual file system. *error gets
+// the compiler's message: why it failed, or the warnings of a model that
+// still compiled (callers that want none expect it empty).
 inline ModelPtr LoadModelFromString(const std::string& xml, std::string* error) {
   auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
   mj_defaultVFS(vfs.get());
@@ -34,7 +36,7 @@ inline ModelPtr LoadModelFromString(const std::string& xml, std::string* error) 
   char buffer[1000] = "";
   ModelPtr m(mj_loadXML(kName, vfs.get(), buffer, sizeof(buffer)));
   mj_deleteVFS(vfs.get());
-  if (!m) *error = buffer;
+  *error = buffer;
   return m;
 }
 
@@ -59,4 +61,4 @@ class MujocoTest : public ::testing::Test {
   void (*previous_)(const char*) = nullptr;
 };
 
-}  // namespace uavtb::render::testing
+}  // namespace uavtb::testing

@@ -9,11 +9,12 @@ class ColorBlobPipeline final : public LeaderPipeline {
   explicit ColorBlobPipeline(const ColorBlobPipelineOptions& options)
       : detector_(CreateColorBlobDetector(options.detector)), tracker_(options.tracker) {}
 
-  LeaderEstimate Process(const render::Frame& frame, const VehicleState& ego) override {
+  LeaderEstimate Process(const PipelineInput& input) override {
     // A dropped or blacked-out frame simply has no detections: the tracker
     // predicts, coasts and eventually declares the leader lost.
+    const render::Frame& frame = *input.frames.front();
     detections_ = detector_->Detect(frame);
-    return tracker_.Update(detections_, frame.camera_model, ego, frame.stamp);
+    return tracker_.Update(detections_, frame.camera_model, input.navigation, frame.stamp);
   }
 
   const Detections& last_detections() const override { return detections_; }

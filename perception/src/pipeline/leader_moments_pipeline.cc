@@ -86,7 +86,10 @@ MomentsPipeline::MomentsPipeline(const LeaderMomentsOptions& o, const LeaderMome
   if (o.use_mean_shift) mean_shift_ = std::move(kernels_->MeanShift(o.mean_shift)).value();
 }
 
-LeaderEstimate MomentsPipeline::Process(const render::Frame& frame, const VehicleState& ego) {
+LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
+  const render::Frame& frame = *input.frames.front();
+  const VehicleState& ego = input.navigation;
+  expected_ = input.expected_target_world;
   StageClock clock(stage_ms_);
   detections_.clear();
   pose_ = {};

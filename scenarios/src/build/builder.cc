@@ -1,5 +1,9 @@
-#include "builder.h"
+#include "build/builder.h"
 
+#include "build/stage_registry.h"
+#include "run/camera_stages.h"
+#include "run/record_stage.h"
+#include "run/vehicle_stages.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/scenarios/config/injector_registry.h"
 
@@ -32,14 +36,47 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
   return spec;
 }
 
+// A stage's period from its rate, with a note when the rate was rounded.
+Tick PeriodOf(double rate_hz, Tick step, const std::string& what, RunState& run) {
+  const RoundedPeriod p = RoundPeriod(rate_hz, step);
+  if (p.actual_hz != p.requested_hz) {
+    run.notes.push_back(what + ": rate " + std::to_string(p.requested_hz) + " Hz rounded to " +
+                        std::to_string(p.actual_hz) + " Hz");
+  }
+  return p.period;
+}
+
+Status AddCamera(BuildContext& ctx, const CameraConfig& c, CameraStats& stats) {
+  RunState& run = ctx.run;
+  std::unique_ptr<render::InjectorChain> chain;
+  std::unique_ptr<render::WorldSubframeSource> subframes;
+  if (!c.injectors.empty()) {
+    // Member i draws from Rng(seed, "inject.<name>", "<vehicle>/<camera>").
+    chain = BuildChain(c.injectors, ctx.seed, stats.full_name);
+    const render::InjectorNeeds needs = chain->needs();
+    stats.request.segmentation |= needs.segmentation;
+    if (needs.subframes) {
+      subframes = std::make_unique<render::WorldSubframeSource>(*run.world, *run.renderer,
+                                                                stats.full_name, stats.request);
+    }
+  }
+  run.stages.push_back(std::make_unique<CameraRigStage>(ctx.scenario, *run.world, *run.renderer,
+                                                        stats, std::move(chain),
+                                                        std::move(subframes), &run.injections));
+  if (!c.perception) return Status::Ok();
+  const PipelineKind* kind = FindPipelineKind(c.perception->pipeline);
+  if (kind == nullptr) return Status::Internal("no pipeline kind " + c.perception->pipeline);
+  return kind->make(ctx, c, stats, run.stages);
+}
+
+}  // namespace
+
 int LabelIdOf(const sim::World& world, const std::string& name) {
   for (const auto& o : world.objects()) {
     if (o.name == name) return o.label_id;
   }
   return 0;
 }
-
-}  // namespace
 
 StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t seed) {
   auto run = std::make_unique<RunState>();
@@ -48,135 +85,88 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
   if (!world.ok()) return world.status();
   run->world = std::move(world).value();
   sim::World& w = *run->world;
-
   auto renderer = render::Renderer::Create(w);
   if (!renderer.ok()) return renderer.status();
   run->renderer = std::move(renderer).value();
-
   const Tick step = w.timestep();
-  run->scheduler = std::make_unique<Scheduler>(step);
+  run->end = FromSeconds(s.duration_s);
+  run->metrics.assign(s.controllers.size(), MetricsAccumulator(s.metrics_after_s));
+  run->recorder = Recorder(TimeseriesColumns(s));
 
-  for (const auto& v : s.vehicles) {
-    VehicleRuntime rt;
-    const int index = w.VehicleIndex(v.name);
-    rt.autopilot = std::make_unique<sim::Autopilot>(w.vehicle_spec(index).params, v.autopilot);
-    if (!v.path.empty()) {
-      rt.autopilot->SetPath(v.path);
-    } else {
-      rt.autopilot->SetPositionSetpoint(v.start_pos, DegToRad(v.start_yaw_deg));
-    }
-    run->vehicles.push_back(std::move(rt));
-  }
-
-  LeaderTables tables;
+  // What the report says of each camera and controller; the stages fill it.
+  run->cameras.reserve(s.cameras.size());
   for (const auto& c : s.cameras) {
-    CameraStage cam;
+    CameraStats& cam = run->cameras.emplace_back();
     cam.config = &c;
     cam.full_name = c.vehicle + "/" + c.name;
-    cam.vehicle = w.VehicleIndex(c.vehicle);
-    const RoundedPeriod p = RoundPeriod(c.rate_hz, step);
-    if (p.actual_hz != p.requested_hz) {
-      run->notes.push_back("camera " + cam.full_name + ": rate " + std::to_string(p.requested_hz) +
-                           " Hz rounded to " + std::to_string(p.actual_hz) + " Hz");
-    }
-    cam.schedule_id = run->scheduler->Add("camera " + cam.full_name, p.period);
-    auto model = run->renderer->Model(w, cam.full_name);
-    if (!model.ok()) return model.status();
-    cam.model = model.value();
+    cam.period = PeriodOf(c.rate_hz, step, "camera " + cam.full_name, *run);
     cam.request.depth = c.depth;
     cam.request.segmentation = c.segmentation;
     cam.request.ir = c.ir;
     cam.request.labels = true;
-    if (!c.injectors.empty()) {
-      std::vector<std::unique_ptr<render::Injector>> members;
-      for (const auto& inj : c.injectors) members.push_back(MakeInjector(inj));
-      // Member i draws from Rng(seed, "inject.<name>", "<vehicle>/<camera>").
-      cam.injectors =
-          std::make_unique<render::InjectorChain>(std::move(members), seed, cam.full_name);
-      const render::InjectorNeeds needs = cam.injectors->needs();
-      cam.request.segmentation |= needs.segmentation;
-      if (needs.subframes) {
-        cam.subframes = std::make_unique<render::WorldSubframeSource>(w, *run->renderer,
-                                                                      cam.full_name, cam.request);
-      }
-    }
     if (c.perception) {
-      auto pipeline = MakePipeline(s, c, tables);
-      if (!pipeline.ok()) return pipeline.status();
-      cam.pipeline = std::move(pipeline).value();
-      cam.moments = dynamic_cast<perception::LeaderMomentsPipeline*>(cam.pipeline.get());
-      cam.latency = RoundLatency(c.perception->latency_ms, step);
-      if (c.perception->pipeline == "leader_moments" &&
-          c.perception->leader_moments.latency == "dm642_model") {
-        auto model = MakeDm642Latency(c.perception->leader_moments);
-        if (!model.ok()) return model.status();
-        cam.dm642 = std::move(model).value();
-      }
+      cam.has_pipeline = true;
+      cam.fixed_latency = RoundLatency(c.perception->latency_ms, step);
       cam.target_label_id = LabelIdOf(w, c.perception->target);
     }
-    run->cameras.push_back(std::move(cam));
+  }
+  for (const auto& c : s.controllers) {
+    run->controllers.push_back({&c, PeriodOf(c.rate_hz, step, "controller " + c.vehicle, *run)});
   }
 
-  for (const auto& c : s.controllers) {
-    ControllerStage ctl;
-    ctl.config = &c;
-    ctl.vehicle = w.VehicleIndex(c.vehicle);
-    ctl.leader_vehicle = w.VehicleIndex(c.leader);
-    for (size_t i = 0; i < run->cameras.size(); ++i) {
-      const auto& cam = run->cameras[i];
-      if (cam.config->vehicle == c.vehicle && cam.config->name == c.camera) {
-        ctl.camera_stage = static_cast<int>(i);
-      }
-    }
-    if (c.radio) {
-      // Each link draws from Rng(seed, "radio", "<leader>/<follower>").
-      ctl.radio.emplace(*c.radio, seed, c.leader + "/" + c.vehicle);
-      const RoundedPeriod rp = RoundPeriod(c.radio->rate_hz, step);
-      ctl.radio_schedule_id = run->scheduler->Add("radio " + c.leader + "/" + c.vehicle, rp.period);
-      ctl.radio_latency = RoundLatency(c.radio->latency_ms, step);
-    }
-    const RoundedPeriod p = RoundPeriod(c.rate_hz, step);
-    if (p.actual_hz != p.requested_hz) {
-      run->notes.push_back("controller " + c.vehicle + ": rate " + std::to_string(p.requested_hz) +
-                           " Hz rounded to " + std::to_string(p.actual_hz) + " Hz");
-    }
-    ctl.schedule_id = run->scheduler->Add("controller " + c.vehicle, p.period);
-    run->vehicles[ctl.vehicle].controlled = true;
-    run->controllers.push_back(std::move(ctl));
+  // The stages, in firing order (docs/design.md, Time).
+  LeaderTables tables;
+  BuildContext ctx{s, *run, seed, tables};
+  std::vector<Stage*> autopilots;
+  for (int v = 0; v < w.num_vehicles(); ++v) {
+    const VehicleConfig& vc = s.vehicles[v];
+    auto nav = std::make_unique<sim::Navigation>(vc.navigation.value_or(s.navigation), seed,
+                                                 vc.name, step);
+    run->stages.push_back(std::make_unique<NavigationStage>(w, v, vc.name, std::move(nav)));
+    run->open_loop.push_back(run->stages.back().get());
   }
+  run->stages.push_back(std::make_unique<EventsStage>(s, w));
+  run->open_loop.push_back(run->stages.back().get());
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    if (Status st = AddCamera(ctx, s.cameras[i], run->cameras[i]); !st.ok()) return st;
+  }
+  for (size_t k = 0; k < s.controllers.size(); ++k) {
+    const ControllerKind* kind = FindControllerKind(s.controllers[k].type);
+    if (kind == nullptr) return Status::Internal("no controller kind " + s.controllers[k].type);
+    if (Status st = kind->make(ctx, static_cast<int>(k), run->stages); !st.ok()) return st;
+  }
+  run->stages.push_back(std::make_unique<RecordStage>(
+      s, w, RoundPeriod(s.output.record_rate_hz, step).period, run->metrics, run->recorder));
+  for (int v = 0; v < w.num_vehicles(); ++v) {
+    const VehicleConfig& vc = s.vehicles[v];
+    auto autopilot = std::make_unique<sim::Autopilot>(w.vehicle_spec(v).params, vc.autopilot);
+    if (!vc.path.empty()) {
+      autopilot->SetPath(vc.path);
+    } else {
+      autopilot->SetPositionSetpoint(vc.start_pos, DegToRad(vc.start_yaw_deg));
+    }
+    run->stages.push_back(std::make_unique<AutopilotStage>(w, v, vc.name, std::move(autopilot)));
+    run->open_loop.push_back(run->stages.back().get());
+  }
+  run->stages.push_back(std::make_unique<PhysicsStage>(w));
+  run->open_loop.push_back(run->stages.back().get());
   return run;
 }
 
-void ApplyEvents(const Scenario& s, Tick now, RunState& run) {
-  // An event at time t fires on the first tick at or after t.
-  const Tick step = run.world->timestep();
-  auto fires = [&](double t_s) {
-    const Tick t = FromSeconds(t_s);
-    return t <= now && t > now - step;
-  };
-  for (const auto& e : s.events) {
-    switch (e.type) {
-      case EventConfig::Type::kPathChange:
-        if (fires(e.at_s)) {
-          run.vehicles[run.world->VehicleIndex(e.vehicle)].autopilot->SetPath(e.path);
-        }
-        break;
-      case EventConfig::Type::kLeaderLoss: {
-        // Level, not edge: hidden while any leader_loss of this vehicle
-        // covers `now`, so overlapping events do not un-hide it early.
-        bool hidden = false;
-        for (const auto& other : s.events) {
-          hidden |= other.type == EventConfig::Type::kLeaderLoss && other.vehicle == e.vehicle &&
-                    now >= FromSeconds(other.from_s) && now < FromSeconds(other.to_s);
-        }
-        run.world->SetVisible(LabelIdOf(*run.world, e.vehicle), !hidden);
-        break;
-      }
-      case EventConfig::Type::kCameraBlackout:
-      case EventConfig::Type::kRadioLoss:
-        break;  // applied per frame or message, see CameraBlackedOut and RadioLost
-    }
+void AddObserver(RunState& run, std::unique_ptr<Stage> stage) {
+  auto first_advance = std::find_if(run.stages.begin(), run.stages.end(), [](const auto& st) {
+    return st->phase() == Stage::Phase::kAdvance;
+  });
+  run.stages.insert(first_advance, std::move(stage));
+}
+
+Status ConnectStages(RunState& run) {
+  Wiring wiring(run.bus);
+  for (const auto& stage : run.stages) {
+    wiring.Begin(stage->name());
+    stage->Connect(wiring);
   }
+  return wiring.Check();
 }
 
 bool RadioLost(const Scenario& s, const std::string& vehicle, Tick now) {

@@ -15,9 +15,11 @@
 // (CutLeaderSilhouette), so entries and observations lose the same
 // sub-pixel parts (a rotor disc edge-on) and range from area is not biased
 // by them; m00 is the coverage-weighted area.
+#include "build/leader_tables.h"
+
 #include <opencv2/imgproc.hpp>
 
-#include "builder.h"
+#include "build/dm642_latency.h"
 #include "uavtb/core/frames.h"
 #include "uavtb/perception/dm642/leader_kernels.h"
 #include "uavtb/perception/dm642/zernike.h"
@@ -233,11 +235,9 @@ StatusOr<perception::LeaderMomentsResources> Resources(const Scenario& s, const 
 
 }  // namespace
 
-StatusOr<std::unique_ptr<perception::LeaderPipeline>> MakePipeline(const Scenario& s,
-                                                                   const CameraConfig& c,
-                                                                   LeaderTables& cache) {
+StatusOr<std::unique_ptr<perception::LeaderPipeline>> MakeLeaderMomentsPipeline(
+    const Scenario& s, const CameraConfig& c, LeaderTables& cache) {
   const PerceptionConfig& p = *c.perception;
-  if (p.pipeline != "leader_moments") return perception::CreateColorBlobPipeline(p.color_blob);
   auto resources = Resources(s, c, cache);
   if (!resources.ok()) {
     return Status::Error("camera " + c.vehicle + "/" + c.name + ": " +
@@ -246,6 +246,11 @@ StatusOr<std::unique_ptr<perception::LeaderPipeline>> MakePipeline(const Scenari
   auto pipeline =
       perception::CreateLeaderMomentsPipeline(p.leader_moments.options, resources.value());
   if (!pipeline.ok()) return pipeline.status();
+  if (p.leader_moments.latency == "dm642_model") {
+    auto model = MakeDm642Latency(p.leader_moments);
+    if (!model.ok()) return model.status();
+    return perception::CreateDm642TimedPipeline(std::move(pipeline).value(), model.value());
+  }
   return std::unique_ptr<perception::LeaderPipeline>(std::move(pipeline).value());
 }
 

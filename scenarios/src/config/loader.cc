@@ -26,8 +26,9 @@ std::optional<Scenario> Parser::Parse(const Value& root) {
   const std::optional<Map> top = Map::Open(
       root, {"name",     "description", "tags",          "seed",         "seeds",
              "duration", "physics_dt",  "metrics_after", "world",        "vehicle_template",
-             "wind",     "environment", "msaa_samples",  "vehicles",     "actors",
-             "cameras",  "controllers", "events",        "expectations", "output"},
+             "wind",     "navigation",  "environment",   "msaa_samples", "vehicles",
+             "actors",   "cameras",     "controllers",   "events",       "expectations",
+             "output"},
       {"name", "duration", "world", "vehicles"});
   if (!top) return std::nullopt;
   ParseRun(*top);
@@ -35,6 +36,9 @@ std::optional<Scenario> Parser::Parse(const Value& root) {
   s_.vehicle_template =
       ResolveFile(*top, "vehicle_template", "vehicle template", kDefaultVehicleTemplate);
   ParseWind(*top);
+  if (std::optional<sim::NavigationOptions> nav = ParseNavigation(*top, s_.navigation)) {
+    s_.navigation = *nav;
+  }
   ReadEnvironment(*top, doc_.failed() ? fs::path() : s_.world_file, s_.environment);
   if (top->Has("msaa_samples")) {
     int samples = 0;
@@ -85,24 +89,6 @@ void Parser::ParseRun(const Map& m) {
   m.Read("metrics_after", s_.metrics_after_s, Range{0, s_.duration_s, false, true});
 }
 
-// `wind: calm` turns the wind off; a mapping overrides sim::WindOptions.
-void Parser::ParseWind(const Map& top) {
-  const std::optional<Value> v = top.Get("wind");
-  if (!v || doc_.failed()) return;
-  if (v->node().IsScalar()) {
-    if (v->AsString() == "calm") {
-      s_.wind.reset();
-    } else {
-      v->Fail("expected a mapping or 'calm', got " + v->Describe());
-    }
-    return;
-  }
-  sim::WindOptions wind;
-  ReadFields(top, "wind", kWindFields, wind);
-  CheckOptions(top, "wind", wind.Validate());
-  s_.wind = wind;
-}
-
 // Absolute, else relative to the scenario's folder, else DataRoot()/worlds.
 // An absent key means `default_file`.
 fs::path Parser::ResolveFile(const Map& m, std::string_view key, const std::string& what,
@@ -149,95 +135,6 @@ void Parser::ForEach(const Map& m, std::string_view key, bool at_least_one,
   }
 }
 
-std::vector<sim::Waypoint> Parser::ParsePath(const Value& list) {
-  std::vector<sim::Waypoint> path;
-  for (const Value& item : list.AsList().value_or(std::vector<Value>{})) {
-    const std::optional<Map> m = Map::Open(item, {"position", "speed"}, {"position"});
-    if (!m) break;
-    sim::Waypoint wp;
-    m->Read("position", wp.p_world);
-    m->Read("speed", wp.speed_mps, AboveUpTo(0, 30));
-    path.push_back(wp);
-  }
-  return path;
-}
-
-void Parser::ParseVehicle(const Value& item) {
-  const std::optional<Map> m =
-      Map::Open(item, {"name", "type", "start", "livery", "airframe", "autopilot", "path"},
-                {"name", "start"});
-  if (!m) return;
-  VehicleConfig v;
-  v.line = item.line();
-  m->ReadName("name", v.name);
-  RejectReservedName(*m->Get("name"), v.name);
-  if (const VehicleConfig* first = FindVehicle(v.name)) {
-    m->Get("name")->Fail("duplicate vehicle name '" + v.name + "' (first at " +
-                         LineRef(first->line) + ")");
-    return;
-  }
-  m->ReadChoice("type", v.type, {"quadrotor"}, "vehicle type");
-  if (const std::optional<Map> start =
-          Map::Open(*m->Get("start"), {"position", "yaw_deg"}, {"position"})) {
-    start->Read("position", v.start_pos);
-    start->Read("yaw_deg", v.start_yaw_deg, Closed(-360, 360));
-  }
-  m->Read("livery", v.livery_rgb, kUnit);
-  v.airframe = ReadAirframeSkin(*m);
-  ReadFields(*m, "autopilot", kAutopilotFields, v.autopilot);
-  CheckOptions(*m, "autopilot", v.autopilot.Validate());
-  if (auto path = m->Get("path")) v.path = ParsePath(*path);
-  s_.vehicles.push_back(std::move(v));
-}
-
-void Parser::ParseActor(const Value& item) {
-  const std::optional<Map> m =
-      Map::Open(item, {"name", "shape", "size", "rgb", "airframe", "path"}, {"name", "path"});
-  if (!m) return;
-  sim::ActorSpec a;
-  m->ReadName("name", a.name);
-  RejectReservedName(*m->Get("name"), a.name);
-  const bool taken = FindVehicle(a.name) != nullptr ||
-                     std::any_of(s_.actors.begin(), s_.actors.end(),
-                                 [&](const sim::ActorSpec& b) { return b.name == a.name; });
-  if (taken) {
-    m->Get("name")->Fail("name '" + a.name + "' is already used by a vehicle or actor");
-    return;
-  }
-  m->ReadChoice("shape", a.shape, {"box", "sphere", "cylinder", "capsule"}, "actor shape");
-  m->Read("size", a.size, kPositive);
-  m->Read("rgb", a.rgb, kUnit);
-  a.airframe = ReadAirframeSkin(*m);
-  for (const char* key : {"shape", "size"}) {
-    if (a.airframe && m->Has(key) && !doc_.failed()) {
-      m->Get(key)->Fail(std::string(key) + " does not apply to an actor with an airframe");
-    }
-  }
-  const Value path = *m->Get("path");
-  const std::optional<std::vector<Value>> points = path.AsList();
-  if (points && points->empty()) path.Fail("path must list at least one point");
-  for (const Value& point : points.value_or(std::vector<Value>{})) {
-    const std::optional<Map> p = Map::Open(point, {"t", "position", "rpy_deg"}, {"t", "position"});
-    if (!p) return;
-    double t = 0;
-    p->Read("t", t);
-    if (doc_.failed()) return;
-    if (a.times_s.empty() && t != 0) {
-      p->Get("t")->Fail("the first t must be 0, got " + FormatNumber(t));
-    } else if (!a.times_s.empty() && t <= a.times_s.back()) {
-      p->Get("t")->Fail("t must be > the previous t (" + FormatNumber(a.times_s.back()) +
-                        "), got " + FormatNumber(t));
-    }
-    Vec3 pos = Vec3::Zero();
-    p->Read("position", pos);
-    ReadPathOrientation(*p, a.times_s.size(), a);
-    a.times_s.push_back(t);
-    a.positions.push_back(pos);
-  }
-  s_.actors.push_back(std::move(a));
-}
-
-// A rate in (0, 1000] Hz that the physics step can sample.
 void Parser::ReadRate(const Map& m, std::string_view key, double& out) {
   m.Read(key, out, kRate);
   const double physics_hz = 1.0 / s_.physics_dt_s;
@@ -347,10 +244,14 @@ fs::path DataRoot() {
 }
 
 StatusOr<Scenario> LoadScenarioText(const std::string& yaml, const std::string& source_name,
-                                    const fs::path& base_dir) {
+                                    const fs::path& base_dir,
+                                    const std::vector<ScenarioOverride>& overrides) {
   StatusOr<YAML::Node> parsed = yaml_reader::ParseMappingDocument(yaml, source_name);
   if (!parsed.ok()) return parsed.status();
-  const YAML::Node& root = parsed.value();
+  YAML::Node& root = parsed.value();
+  for (const ScenarioOverride& o : overrides) {
+    if (Status st = ApplyOverride(root, o); !st.ok()) return st;
+  }
   Document doc(source_name);
   std::error_code ec;
   fs::path base = fs::absolute(base_dir.empty() ? fs::path(".") : base_dir, ec).lexically_normal();
@@ -360,12 +261,16 @@ StatusOr<Scenario> LoadScenarioText(const std::string& yaml, const std::string& 
   } catch (const YAML::Exception& e) {
     doc.Fail(e.mark.line + 1, "", e.msg);
   }
-  if (!s) return doc.status();
+  if (!s) {
+    if (overrides.empty()) return doc.status();
+    return Status::Error(doc.status().message() + " (with " + DescribeOverrides(overrides) + ")");
+  }
   s->source = source_name;
   return std::move(*s);
 }
 
-StatusOr<Scenario> LoadScenarioFile(const fs::path& path) {
+StatusOr<Scenario> LoadScenarioFile(const fs::path& path,
+                                    const std::vector<ScenarioOverride>& overrides) {
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error(name, 0, "scenario file not found");
@@ -374,7 +279,7 @@ StatusOr<Scenario> LoadScenarioFile(const fs::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   if (!in) return Error(name, 0, "cannot read the scenario file");
-  StatusOr<Scenario> s = LoadScenarioText(text.str(), name, path.parent_path());
+  StatusOr<Scenario> s = LoadScenarioText(text.str(), name, path.parent_path(), overrides);
   if (s.ok()) s->source = path;
   return s;
 }
@@ -384,8 +289,9 @@ const std::string& DefaultScenarioText() {
   return kText;
 }
 
-StatusOr<Scenario> LoadDefaultScenario() {
-  return LoadScenarioText(DefaultScenarioText(), kDefaultSourceName, DataRoot() / "scenarios");
+StatusOr<Scenario> LoadDefaultScenario(const std::vector<ScenarioOverride>& overrides) {
+  return LoadScenarioText(DefaultScenarioText(), kDefaultSourceName, DataRoot() / "scenarios",
+                          overrides);
 }
 
 }  // namespace uavtb::scenarios

@@ -98,6 +98,8 @@ class Parser {
   // An options struct's own Validate(), reported at its block (or, when the
   // block is absent, at the mapping that would hold it).
   void CheckOptions(const Map& parent, std::string_view key, const Status& status);
+  std::optional<sim::NavigationOptions> ParseNavigation(const Map& parent,
+                                                        const sim::NavigationOptions& base);
 
   render::IrOptions ParseIr(const Map& camera);
 

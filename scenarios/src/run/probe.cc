@@ -31,10 +31,9 @@ StatusOr<std::unique_ptr<FrameProbe>> FrameProbe::Fly(const Scenario& s, std::ui
   RunState& run = *state->run;
   sim::World& w = *run.world;
 
-  const CameraStage* cam = nullptr;
+  const CameraStats* cam = nullptr;
   for (const auto& c : run.cameras) {
-    const bool chosen =
-        camera.empty() ? (c.pipeline != nullptr && cam == nullptr) : c.full_name == camera;
+    const bool chosen = camera.empty() ? (c.has_pipeline && cam == nullptr) : c.full_name == camera;
     if (chosen) cam = &c;
   }
   if (cam == nullptr && camera.empty() && !run.cameras.empty()) cam = &run.cameras[0];
@@ -48,13 +47,14 @@ StatusOr<std::unique_ptr<FrameProbe>> FrameProbe::Fly(const Scenario& s, std::ui
                          FormatNumber(s.duration_s) + " s)");
   }
 
+  // Open loop up to the chosen time: navigation, events, autopilots, physics.
+  if (Status st = ConnectStages(run); !st.ok()) return st;
   const Tick step = w.timestep();
+  StageTimer timer;
   for (Tick t = 0; t < FromSeconds(at_s); t += step) {
-    ApplyEvents(s, t, run);
-    for (int v = 0; v < w.num_vehicles(); ++v) {
-      w.SetMotorCommands(v, run.vehicles[v].autopilot->Update(w.EgoState(v), ToSeconds(step)));
+    for (Stage* stage : run.open_loop) {
+      if (Status st = stage->Step(t, timer); !st.ok()) return st;
     }
-    w.Step();
   }
 
   render::RenderRequest request = cam->request;

@@ -39,30 +39,31 @@ std::string ReportJson(const Scenario& s, const RunState& run, const RunResult& 
   for (const auto& c : run.cameras) {
     Json cj;
     cj["camera"] = c.full_name;
-    cj["rate_hz"] = 1e6 / static_cast<double>(run.scheduler->period(c.schedule_id));
+    cj["rate_hz"] = 1e6 / static_cast<double>(c.period);
     cj["size"] = {c.config->mount.width, c.config->mount.height};
     cj["frames"] = c.frames;
     cj["frames_dropped"] = c.frames_dropped;
-    if (c.pipeline) {
+    if (c.has_pipeline) {
       cj["pipeline"] = c.config->perception->pipeline;
-      if (c.dm642) {
-        // latency: dm642_model: the model's time per processed frame, the
-        // rate the board keeps up with, and the frames it dropped.
+      if (!c.latency_model.empty()) {
+        // A latency model (latency: dm642_model): the model's time per
+        // processed frame, the rate the processor keeps up with, and the
+        // frames it dropped.
         std::vector<double> ms = c.modelled_ms;
         std::sort(ms.begin(), ms.end());
         const double median = ms.empty() ? 0.0 : ms[ms.size() / 2];
-        const double duration = run.scheduler->period(c.schedule_id) * 1e-6 * c.frames;
-        cj["perception_latency_model"] = "dm642_model";
+        const double duration = c.period * 1e-6 * c.frames;
+        cj["perception_latency_model"] = c.latency_model;
         cj["perception_latency_ms"] = median;
-        cj["dm642_model_ms"] = {{"median", median},
-                                {"min", ms.empty() ? 0.0 : ms.front()},
-                                {"max", ms.empty() ? 0.0 : ms.back()}};
-        cj["dm642_model_capacity_fps"] = median > 0 ? 1e3 / median : 0.0;
+        cj[c.latency_model + "_ms"] = {{"median", median},
+                                       {"min", ms.empty() ? 0.0 : ms.front()},
+                                       {"max", ms.empty() ? 0.0 : ms.back()}};
+        cj[c.latency_model + "_capacity_fps"] = median > 0 ? 1e3 / median : 0.0;
         cj["frames_dropped_busy"] = c.frames_busy;
         cj["frames_processed"] = static_cast<long>(ms.size());
         cj["processed_fps"] = duration > 0 ? static_cast<double>(ms.size()) / duration : 0.0;
       } else {
-        cj["perception_latency_ms"] = static_cast<double>(c.latency) / 1e3;
+        cj["perception_latency_ms"] = static_cast<double>(c.fixed_latency) / 1e3;
       }
       cj["arithmetic"] = c.config->perception->pipeline == "leader_moments"
                              ? c.config->perception->leader_moments.arithmetic
@@ -77,7 +78,7 @@ std::string ReportJson(const Scenario& s, const RunState& run, const RunResult& 
   for (const auto& c : run.controllers) {
     ctls.push_back({{"vehicle", c.config->vehicle},
                     {"type", c.config->type},
-                    {"rate_hz", 1e6 / static_cast<double>(run.scheduler->period(c.schedule_id))}});
+                    {"rate_hz", 1e6 / static_cast<double>(c.period)}});
   }
   j["controllers"] = ctls;
   j["notes"] = r.notes;

@@ -246,9 +246,8 @@ TEST(Dm642LeaderKernels, PipelineOnTheFixedKernelsTracksAsTheFloatOne) {
     const cv::Point pan(2 * k, k / 2);  // within the scene's 96 px margin
     const render::Frame frame = testing::MakeFrame(
         scene.Frame(pan, kCentre + cv::Point2d(0.2 * k, 0), 1.0), FromSeconds(k / 15.0));
-    for (auto* p : {flt.get(), fixed.get()}) p->SetExpectedLeader(Vec3(20, 0, 0));
-    flt->Process(frame, testing::Ego());
-    fixed->Process(frame, testing::Ego());
+    flt->ProcessFrame(frame, testing::Ego(), Vec3(20, 0, 0));
+    fixed->ProcessFrame(frame, testing::Ego(), Vec3(20, 0, 0));
     const auto& a = flt->last_detections();
     const auto& b = fixed->last_detections();
     ASSERT_EQ(a.empty(), b.empty()) << "frame " << k;

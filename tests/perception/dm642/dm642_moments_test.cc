@@ -80,7 +80,7 @@ TEST(Dm642Moments, BinarySilhouettesMatchTheDoubleReference) {
       const Moments want = ComputeMoments(mask, PixelWeight::kBinary);
       ASSERT_GT(want.m00, 0);
       const dm642_raw_moments raw = Raw(mask, DM642_WEIGHT_BINARY);
-      SCOPED_TRACE(testing::Message() << size << " px, " << angle << " deg");
+      SCOPED_TRACE(::testing::Message() << size << " px, " << angle << " deg");
       ExpectRawExact(raw, want);
       dm642_central_moments central;
       ASSERT_EQ(dm642_central_moments_from_raw(&raw, &central), 0);

@@ -16,7 +16,7 @@
 namespace uavtb::perception {
 namespace {
 
-class Dm642Zernike : public testing::Test {
+class Dm642Zernike : public ::testing::Test {
  protected:
   void SetUp() override {
     tables_ = std::make_unique<dm642_zernike_tables>();

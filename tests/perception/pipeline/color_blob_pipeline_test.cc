@@ -46,7 +46,7 @@ TEST_F(BlackoutTest, TrackedThenCoastingThenLostThenReacquired) {
   Tick last_tracked = -1, first_lost = -1;
   for (Tick t = 0; t < 80 * kFramePeriod; t += kFramePeriod) {
     const bool black = t >= t1 && t < t2;
-    const LeaderEstimate est = pipeline->Process(FrameAt(t, black), ego_);
+    const LeaderEstimate est = pipeline->ProcessFrame(FrameAt(t, black), ego_);
     EXPECT_EQ(est.stamp, t);
     if (!black) {
       EXPECT_EQ(est.state, TrackState::kTracked) << ToSeconds(t);
@@ -72,10 +72,10 @@ TEST_F(BlackoutTest, TrackedThenCoastingThenLostThenReacquired) {
 
 TEST_F(BlackoutTest, DroppedFrameCoasts) {
   auto pipeline = CreateColorBlobPipeline({});
-  pipeline->Process(FrameAt(0, false), ego_);
+  pipeline->ProcessFrame(FrameAt(0, false), ego_);
   render::Frame dropped = FrameAt(kFramePeriod, false);
   dropped.valid = false;
-  EXPECT_EQ(pipeline->Process(dropped, ego_).state, TrackState::kCoasting);
+  EXPECT_EQ(pipeline->ProcessFrame(dropped, ego_).state, TrackState::kCoasting);
 }
 
 TEST(ColorBlobPipelineOptionsTest, ValidateChecksBothStages) {

@@ -72,10 +72,9 @@ Flight Fly(LeaderMomentsPipeline& p, int frames, cv::Point pan, double scale, do
   const LeaderScene scene;
   Flight run;
   for (int k = 0; k < frames; ++k) {
-    p.SetExpectedLeader(Vec3(expected_m, 0, 0));
     const render::Frame frame =
         testing::MakeFrame(scene.Frame(pan * k, kCentre, scale, shape), FromSeconds(k / 15.0));
-    run.last = p.Process(frame, testing::Ego());
+    run.last = p.ProcessFrame(frame, testing::Ego(), Vec3(expected_m, 0, 0));
     ++run.frames;
     if (!p.last_detections().empty()) {
       ++run.detections;
@@ -202,10 +201,10 @@ TEST(LeaderMomentsTest, DroppedFramesCoastThenTheTrackIsLost) {
   ASSERT_EQ(run.last.state, TrackState::kTracked);
   render::Frame dropped = testing::MakeFrame(cv::Mat(), FromSeconds(0.8));
   dropped.valid = false;
-  EXPECT_EQ(p->Process(dropped, testing::Ego()).state, TrackState::kCoasting);
+  EXPECT_EQ(p->ProcessFrame(dropped, testing::Ego()).state, TrackState::kCoasting);
   EXPECT_TRUE(p->last_detections().empty());
   dropped.stamp = FromSeconds(3.0);
-  EXPECT_EQ(p->Process(dropped, testing::Ego()).state, TrackState::kLost);
+  EXPECT_EQ(p->ProcessFrame(dropped, testing::Ego()).state, TrackState::kLost);
 }
 
 TEST(LeaderMomentsTest, WithoutAPriorAMovingLeaderIsFoundByItsMotion) {
@@ -214,8 +213,8 @@ TEST(LeaderMomentsTest, WithoutAPriorAMovingLeaderIsFoundByItsMotion) {
   bool found = false;
   for (int k = 0; k < 10 && !found; ++k) {
     const cv::Point2d at(200 + 6 * k, 200);  // moves over a still background
-    p->Process(testing::MakeFrame(scene.Frame({0, 0}, at, 1.0), FromSeconds(k / 15.0)),
-               testing::Ego());
+    p->ProcessFrame(testing::MakeFrame(scene.Frame({0, 0}, at, 1.0), FromSeconds(k / 15.0)),
+                    testing::Ego());
     found = p->tracking();
     if (found) {
       EXPECT_NEAR(p->last_detections().front().centroid_px.x(), at.x, 1.5);

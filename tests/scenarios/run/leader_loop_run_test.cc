@@ -57,9 +57,18 @@ TEST(LeaderLoopRunTest, RadioAloneLosesTheFormationCameraAndRadioKeepIt) {
 }
 
 TEST(LeaderLoopRunTest, Dm642KernelsKeepTheFloatFormationAndABusyBoardDropsFrames) {
-  // The first 20 s of leader_moments, same seed, float and fixed kernels.
-  const RunResult flt = RunToEnd(Load("leader_moments.yaml", 20));
-  const RunResult fixed = RunToEnd(Load("leader_moments_dm642.yaml", 20));
+  // The first 20 s of leader_moments, same seed, float and fixed kernels,
+  // both with exact navigation: the comparison is of the arithmetic. (With
+  // the default GNSS/INS the two runs part within seconds, as any two
+  // slightly different pipelines do on noisy states: 20 s give 0.45 against
+  // 0.52 m, the 80 s scenarios docs/scenarios.md's table.)
+  Scenario float_run = Load("leader_moments.yaml", 20);
+  Scenario fixed_run = Load("leader_moments_dm642.yaml", 20);
+  for (Scenario* s : {&float_run, &fixed_run}) {
+    s->navigation.model = sim::NavigationOptions::Model::kTruth;
+  }
+  const RunResult flt = RunToEnd(float_run);
+  const RunResult fixed = RunToEnd(fixed_run);
   const double rms_float = *flt.Metric("formation_error_rms");
   const double rms_fixed = *fixed.Metric("formation_error_rms");
   EXPECT_NEAR(rms_fixed, rms_float, 0.1 * rms_float);

@@ -220,5 +220,51 @@ TEST(ScenarioRunTest, SubframeLookAheadLeavesTheFlightUnchanged) {
   std::filesystem::remove_all(base);
 }
 
+// The navigation seam: every vehicle sees itself through its navigation
+// estimate. A 20 m constant horizontal position error of both vehicles
+// (vertical ones could fly them into the ground) moves the
+// leader's flown path (its autopilot flies by the estimate) but not the
+// camera-only formation (the follower measures the leader relative to
+// itself and subtracts its own estimate): the bias only cancels if the
+// pipeline and the controller use the same estimate, not the simulator's
+// truth.
+TEST(ScenarioRunTest, VehiclesFlyByTheirNavigationEstimate) {
+  Scenario exact = Load("leader_follower_short.yaml");
+  exact.navigation.model = sim::NavigationOptions::Model::kTruth;
+  Scenario biased = exact;
+  sim::NavigationOptions bias;
+  bias.position_bias_sigma_m = 20;
+  bias.vertical_bias_sigma_m = 0;
+  bias.position_bias_tau_s = 1e9;  // constant over the run
+  bias.position_sigma_m = bias.vertical_sigma_m = bias.velocity_sigma = 0;
+  bias.attitude_sigma_deg = bias.attitude_bias_sigma_deg = bias.heading_bias_sigma_deg = 0;
+  bias.rate_sigma_deg_s = 0;
+  biased.navigation = bias;
+  RunOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / "uavtb_nav_seam_test";
+  o.video = o.plots = false;
+  const RunResult a = RunToEnd(exact, o);
+  o.out_dir += "_biased";
+  const RunResult b = RunToEnd(biased, o);
+  // A leak would leave the follower off by the difference of the two
+  // vehicles' 20 m errors; the formation is as good as with exact states
+  // (0.49 against 0.66 m: the leader flies another path).
+  EXPECT_LE(*b.Metric("formation_error_rms"), 1.0);
+  EXPECT_LE(*b.Metric("formation_error_max"), 4.0);
+  EXPECT_LE(*b.Metric("longest_lost_s"), 0.5);
+  // The leader flies its path from where it believes it is: with the same
+  // seed and wind, only its navigation error can move its true end point
+  // (2.6 m after 15 s here; with the autopilot on the true state, 0).
+  const auto last_row = [](const std::filesystem::path& dir) {
+    const std::string csv = ReadFile(dir / "timeseries.csv");
+    const std::string line = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
+    return Vec3(v[1], v[2], v[3]);  // t, leader_x, leader_y, leader_z
+  };
+  EXPECT_GT((last_row(o.out_dir) - last_row(a.out_dir)).norm(), 1.0);
+}
+
 }  // namespace
 }  // namespace uavtb::scenarios

@@ -1,13 +1,16 @@
 // Pieces of `uavtb datagen` shared by its translation units (private).
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "uavtb/core/rng.h"
 #include "uavtb/core/status.h"
+#include "uavtb/scenarios/config/yaml_reader.h"
 #include "uavtb/scenarios/runner.h"
 #include "uavtb/workflows/datagen.h"
 #include "uavtb/workflows/json_file.h"
@@ -44,6 +47,29 @@ Status Finalize(const std::filesystem::path& dir, const Json& info);
 
 // Removes temporary files ("<name>.tmp-<pid>") a killed run left under dir.
 void RemoveTempFiles(const std::filesystem::path& dir);
+
+// Numbers in the JSON outputs: rounded to fixed decimals so that the files
+// do not depend on the last bit of a floating-point sum.
+inline double Round(double v, double scale = 1e6) {
+  const double r = std::round(v * scale) / scale;
+  return r == 0 ? 0.0 : r;
+}
+
+inline Json Vec(const Vec3& v, double scale = 1e6) {
+  return Json::array({Round(v.x(), scale), Round(v.y(), scale), Round(v.z(), scale)});
+}
+
+// Replaces every sampler in `n` (a clone) by a value: drawn from `rng`, or
+// the low / high end when `rng` is null (`high` picks which). Keys are
+// visited in document order, which fixes the order of the draws.
+void Substitute(YAML::Node n, Rng* rng, bool high, std::string* error);
+// Reads `key`, [lo, hi] with each end in `each`, into `out` (given = true).
+void ReadDraw(const yaml_reader::Map& m, std::string_view key, DrawRange& out,
+              const yaml_reader::Range& each, bool integer = false);
+
+// The scenario of sequence k, and what was drawn for it (in draw order).
+StatusOr<Scenario> SequenceScenario(const DatagenSpec& spec, std::uint64_t seed, int k,
+                                    Json& drawn);
 
 // JSON files (reading: errors name the file; writing: atomic).
 inline StatusOr<Json> ReadJson(const std::filesystem::path& path) { return ReadJsonFile(path); }

@@ -41,4 +41,13 @@ struct LeaderEstimate {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 
+// Where a target is expected (world frame): a controller's held estimate of
+// it, or without one where its formation's topology puts it. The prior of
+// pipelines that search a window (PipelineInput::expected_target_world) and
+// the point a gimbal turns its camera to.
+struct TargetPrior {
+  Tick stamp = 0;
+  Vec3 p_world = Vec3::Zero();
+};
+
 }  // namespace uavtb::perception

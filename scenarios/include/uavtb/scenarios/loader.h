@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "uavtb/core/status.h"
+#include "uavtb/scenarios/config/overrides.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
@@ -22,15 +23,19 @@ std::filesystem::path DataRoot();
 
 // Loads and validates a scenario file. Relative file references (world,
 // vehicle template) resolve against the scenario file's folder first, then
-// against DataRoot()/worlds; the resolved paths are absolute.
-StatusOr<Scenario> LoadScenarioFile(const std::filesystem::path& path);
+// against DataRoot()/worlds; the resolved paths are absolute. `overrides`
+// change keys of the document before it is validated (config/overrides.h);
+// a message about the result names them.
+StatusOr<Scenario> LoadScenarioFile(const std::filesystem::path& path,
+                                    const std::vector<ScenarioOverride>& overrides = {});
 
 // Same, from text; `source_name` is used in messages and `base_dir` for paths.
 StatusOr<Scenario> LoadScenarioText(const std::string& yaml, const std::string& source_name,
-                                    const std::filesystem::path& base_dir);
+                                    const std::filesystem::path& base_dir,
+                                    const std::vector<ScenarioOverride>& overrides = {});
 
 // The default scenario (scenarios/leader_follower.yaml, compiled in).
-StatusOr<Scenario> LoadDefaultScenario();
+StatusOr<Scenario> LoadDefaultScenario(const std::vector<ScenarioOverride>& overrides = {});
 const std::string& DefaultScenarioText();
 
 }  // namespace uavtb::scenarios

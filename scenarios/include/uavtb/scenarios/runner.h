@@ -12,6 +12,7 @@
 #include "uavtb/core/status.h"
 #include "uavtb/render/frame.h"
 #include "uavtb/render/inject/injector.h"
+#include "uavtb/scenarios/report.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {
@@ -37,50 +38,6 @@ struct RunOptions {
   // setting `stop` ends the run after this tick. An error aborts the run.
   std::string capture_camera;
   std::function<Status(const CapturedFrame&, bool& stop)> on_frame;
-};
-
-struct MetricValue {
-  std::string name;
-  double value = 0;
-};
-
-struct ExpectationResult {
-  std::string metric;
-  std::optional<double> min, max;
-  double value = 0;
-  bool pass = false;
-};
-
-struct StageTiming {
-  std::string stage;
-  double total_ms = 0;
-  double mean_ms = 0;
-  double median_ms = 0;
-  long calls = 0;
-};
-
-struct RunResult {
-  std::string scenario;
-  std::uint64_t seed = 0;
-  std::vector<MetricValue> metrics;
-  std::vector<ExpectationResult> expectations;
-  bool passed = false;
-  std::filesystem::path out_dir;
-  double wall_s = 0;
-  double real_time_factor = 0;
-  std::vector<StageTiming> timings;
-  std::vector<std::string> notes;  // rate roundings and other build remarks
-  // Per camera with a pipeline: its frames, those perception processed
-  // (latency: dm642_model drops the ones that reach a busy board) and the
-  // median modelled time per processed frame (0 without the model).
-  struct CameraRun {
-    std::string camera;
-    long frames = 0, processed = 0, dropped_busy = 0;
-    double modelled_ms_median = 0;
-  };
-  std::vector<CameraRun> cameras;
-
-  std::optional<double> Metric(const std::string& name) const;
 };
 
 // Errors found while building (e.g. an MJCF error in a world file) come back

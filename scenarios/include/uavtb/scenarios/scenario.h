@@ -26,6 +26,7 @@
 #include "uavtb/render/inject/timing.h"
 #include "uavtb/render/renderer.h"
 #include "uavtb/sim/autopilot.h"
+#include "uavtb/sim/navigation.h"
 #include "uavtb/sim/world.h"
 
 namespace uavtb::scenarios {
@@ -40,7 +41,9 @@ struct VehicleConfig {
   std::optional<sim::AirframeSkin> airframe;
   sim::AutopilotOptions autopilot;
   std::vector<sim::Waypoint> path;  // empty: hover at start (or under a controller)
-  int line = 0;                     // source line, for messages
+  // This vehicle's navigation (overrides the scenario's `navigation`).
+  std::optional<sim::NavigationOptions> navigation;
+  int line = 0;  // source line, for messages
 };
 
 // pipeline: leader_moments (docs/scenarios.md, leader_moments): which stages
@@ -164,6 +167,9 @@ struct Scenario {
   std::vector<ControllerConfig> controllers;
   std::vector<EventConfig> events;
   std::vector<ExpectationConfig> expectations;
+  // What every vehicle knows of its own state (sim/navigation.h,
+  // docs/scenarios.md, navigation): by default a small UAV's GNSS/INS.
+  sim::NavigationOptions navigation;
   // Wind felt by every vehicle (default: light gusts, so seeds differ); nullopt: calm.
   std::optional<sim::WindOptions> wind = sim::WindOptions{};
   // Sun, time of day, sky light and ground material (changes nothing by default).

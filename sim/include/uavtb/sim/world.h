@@ -190,8 +190,10 @@ class World {
   // Wind velocity (world frame) during the last step; zero without wind.
   Vec3 wind_world() const { return wind_ ? wind_->current() : Vec3::Zero(); }
 
-  // Ego state of vehicle v (its own IMU/GNSS reading: exact here).
-  VehicleState EgoState(int v) const;
+  // The simulator's true state of vehicle v: for labels, metrics and the
+  // navigation model (sim/navigation.h) only. Perception, controllers and
+  // autopilots see the vehicle's navigation estimate instead.
+  VehicleState TrueState(int v) const;
 
   // Rotor thrust commands in newtons, clamped to the thrust limits; the
   // actuators' first-order lag (dyntype filter) turns them into thrust.

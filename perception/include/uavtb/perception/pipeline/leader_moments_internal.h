@@ -107,8 +107,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
  public:
   MomentsPipeline(const LeaderMomentsOptions& options, const LeaderMomentsResources& resources);
 
-  void SetExpectedLeader(const Vec3& p_world) override { expected_ = p_world; }
-  LeaderEstimate Process(const render::Frame& frame, const VehicleState& ego) override;
+  LeaderEstimate Process(const PipelineInput& input) override;
   const Detections& last_detections() const override { return detections_; }
   const LeaderRelativePose& last_pose() const override { return pose_; }
   const std::array<double, kLeaderStageCount>& last_stage_ms() const override { return stage_ms_; }

@@ -31,7 +31,7 @@
 // of its neighbourhood (a median over about the leader's span removes the
 // leader and keeps straight edges such as the horizon). Candidates for
 // acquisition are the figure-ground blobs against that median around where
-// the topology expects the leader (SetExpectedLeader) and the subtractor's
+// the topology expects the leader (PipelineInput::expected_target_world) and the subtractor's
 // own foreground (whatever moves against the stabilised background);
 // identification, when enabled, decides which is the leader.
 //

@@ -1,9 +1,15 @@
-// A perception pipeline: Frame in, LeaderEstimate out. The scheduler stamps
-// the estimate `available` after the pipeline's declared compute latency.
+// A leader perception pipeline: the frames of its camera(s), the vehicle's
+// own navigation estimate and the expected target in; a LeaderEstimate out.
+// The run stamps the estimate `available` after the pipeline's compute
+// latency: the scenario's fixed latency_ms, or the pipeline's own
+// LatencyModel where it has one (the DM642 timing model,
+// dm642/timed_pipeline.h).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "uavtb/core/status.h"
 #include "uavtb/perception/detect/detector.h"
@@ -13,18 +19,49 @@
 
 namespace uavtb::perception {
 
+// What a pipeline is given per update.
+struct PipelineInput {
+  // One frame per camera the pipeline reads, in its declared order (one for
+  // a monocular pipeline, two for a stereo pair), all of the same stamp.
+  std::vector<const render::Frame*> frames;
+  // The observing vehicle's own navigation estimate at the frames' stamp
+  // (its GNSS/INS solution, not the simulator's state).
+  VehicleState navigation;
+  // Where the target is expected (world frame): the controller's held
+  // estimate, or the formation topology's point without one. A prior, not a
+  // measurement; pipelines that search a window around it (leader_moments)
+  // use it, others ignore it. Unset before the controller first ran.
+  std::optional<Vec3> expected_target_world;
+};
+
+// A pipeline's model of its own compute time per frame (the hardware it is
+// meant to run on). Without one the scenario's fixed latency_ms applies.
+class LatencyModel {
+ public:
+  virtual ~LatencyModel() = default;
+  // Names the model in report.json ("dm642_model": <name>_ms, <name>_capacity_fps).
+  virtual const char* name() const = 0;
+  // Compute time of the frame the last Process call handled, ms.
+  virtual double LastFrameMs() const = 0;
+  // True for one processor without a queue: a frame that arrives while the
+  // previous one is still being processed is dropped unprocessed.
+  virtual bool drops_when_busy() const = 0;
+};
+
 class LeaderPipeline {
  public:
   virtual ~LeaderPipeline() = default;
-  // `ego` is the observing vehicle's own state at the frame's stamp.
-  virtual LeaderEstimate Process(const render::Frame& frame, const VehicleState& ego) = 0;
+  virtual LeaderEstimate Process(const PipelineInput& input) = 0;
   // Detections of the last Process call (for overlays).
   virtual const Detections& last_detections() const = 0;
-  // Where the formation topology puts the leader now (world frame): the
-  // follower's prescribed offset applied backwards from its own pose. A
-  // prior, not a measurement; pipelines that search a window around it
-  // (leader_moments, leader_moments_pipeline.h) use it, others ignore it.
-  virtual void SetExpectedLeader(const Vec3& /*p_world*/) {}
+  // The pipeline's own compute-time model, or null (the fixed latency).
+  virtual const LatencyModel* latency_model() const { return nullptr; }
+
+  // One camera's frame (tests and benches).
+  LeaderEstimate ProcessFrame(const render::Frame& frame, const VehicleState& navigation,
+                              const std::optional<Vec3>& expected_target_world = std::nullopt) {
+    return Process(PipelineInput{{&frame}, navigation, expected_target_world});
+  }
 };
 
 // "color_blob": ColorBlob detector + LeaderTracker.

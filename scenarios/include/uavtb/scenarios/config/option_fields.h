@@ -17,6 +17,7 @@
 #include "uavtb/render/renderer.h"
 #include "uavtb/scenarios/config/yaml_reader.h"
 #include "uavtb/sim/autopilot.h"
+#include "uavtb/sim/navigation.h"
 #include "uavtb/sim/wind.h"
 
 namespace uavtb::scenarios::option_fields {
@@ -106,6 +107,28 @@ inline constexpr Field<WindOptions> kWindFields[] = {
     {"gust_sigma_xy", &WindOptions::gust_sigma_xy, kNonNegative},
     {"gust_sigma_z", &WindOptions::gust_sigma_z, kNonNegative},
     {"gust_tau_s", &WindOptions::gust_tau_s, kPositive},
+};
+
+// navigation: every key but `model` (docs/scenarios.md, navigation).
+using sim::NavigationOptions;
+inline constexpr Field<NavigationOptions> kNavigationFields[] = {
+    {"rate_hz", &NavigationOptions::rate_hz, kRate},
+    {"latency_ms", &NavigationOptions::latency_ms, Closed(0, 1000)},
+    {"position_sigma_m", &NavigationOptions::position_sigma_m, kNonNegative},
+    {"vertical_sigma_m", &NavigationOptions::vertical_sigma_m, kNonNegative},
+    {"position_bias_sigma_m", &NavigationOptions::position_bias_sigma_m, kNonNegative},
+    {"vertical_bias_sigma_m", &NavigationOptions::vertical_bias_sigma_m, kNonNegative},
+    {"position_bias_tau_s", &NavigationOptions::position_bias_tau_s, kPositive},
+    {"velocity_sigma", &NavigationOptions::velocity_sigma, kNonNegative},
+    {"attitude_sigma_deg", &NavigationOptions::attitude_sigma_deg, kNonNegative},
+    {"attitude_bias_sigma_deg", &NavigationOptions::attitude_bias_sigma_deg, kNonNegative},
+    {"heading_bias_sigma_deg", &NavigationOptions::heading_bias_sigma_deg, kNonNegative},
+    {"attitude_bias_tau_s", &NavigationOptions::attitude_bias_tau_s, kPositive},
+    {"rate_sigma_deg_s", &NavigationOptions::rate_sigma_deg_s, kNonNegative},
+    {"dropout_every_s", &NavigationOptions::dropout_every_s, kNonNegative},
+    {"dropout_s", &NavigationOptions::dropout_s, kNonNegative},
+    {"dropout_start_s", &NavigationOptions::dropout_start_s, kNonNegative},
+    {"dropout_drift_mps", &NavigationOptions::dropout_drift_mps, kNonNegative},
 };
 
 using control::FormationOptions;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "uavtb/perception/messages.h"
-#include "uavtb/scenarios/runner.h"
+#include "uavtb/scenarios/report.h"
 #include "uavtb/scenarios/scenario.h"
 
 namespace uavtb::scenarios {

@@ -1,18 +1,22 @@
 // Multi-rate scheduling on the integer microsecond tick (ARCHITECTURE.md,
 // Clock and rates). Every stage declares a period; the builder rounds it to a
 // multiple of the physics step and reports the rounding. A stage fires on the
-// ticks that are multiples of its period. Outputs with a declared latency go
-// through a DelayLine: a value measured at `stamp` becomes visible at
-// `available`, and readers get the newest visible value (zero-order hold).
+// ticks that are multiples of its period (RunStages). Outputs with a declared
+// latency go through a DelayLine: a value measured at `stamp` becomes
+// visible at `available`, and readers get the newest visible value
+// (zero-order hold).
 #pragma once
 
 #include <deque>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "uavtb/core/status.h"
 #include "uavtb/core/tick.h"
+#include "uavtb/scenarios/run/stage.h"
 
 namespace uavtb::scenarios {
 
@@ -27,50 +31,13 @@ RoundedPeriod RoundPeriod(double rate_hz, Tick step);
 // Rounds a latency to the nearest multiple of `step` (zero allowed).
 Tick RoundLatency(double latency_ms, Tick step);
 
-class Scheduler {
- public:
-  explicit Scheduler(Tick physics_step) : step_(physics_step) {}
-
-  // Registers a periodic stage; returns its id. `period` must be a multiple
-  // of the physics step (use RoundPeriod).
-  int Add(std::string name, Tick period);
-  bool Due(int id, Tick now) const { return now % stages_[id].period == 0; }
-
-  Tick physics_step() const { return step_; }
-  Tick period(int id) const { return stages_[id].period; }
-  const std::string& name(int id) const { return stages_[id].name; }
-  int size() const { return static_cast<int>(stages_.size()); }
-
- private:
-  struct Stage {
-    std::string name;
-    Tick period;
-  };
-  Tick step_;
-  std::vector<Stage> stages_;
-};
-
-// Values become visible at their `available` tick, in order; Latest(now)
-// returns the newest value visible at `now` (zero-order hold) or nullopt.
-template <class T>
-class DelayLine {
- public:
-  void Push(Tick available, T value) { pending_.push_back({available, std::move(value)}); }
-  const T* Latest(Tick now) {
-    while (!pending_.empty() && pending_.front().available <= now) {
-      current_ = std::move(pending_.front().value);
-      pending_.pop_front();
-    }
-    return current_ ? &*current_ : nullptr;
-  }
-
- private:
-  struct Item {
-    Tick available;
-    T value;
-  };
-  std::deque<Item> pending_;
-  std::optional<T> current_;
-};
+// Fires the stages at ticks t = 0, step, 2 step, ...: at each tick every
+// stage whose period divides t, in list order; the loop phase first, then,
+// unless t >= end or `stop` is set, the advance phase (which moves the world
+// to t + step), then `after_tick(t)`. Returns the first stage error. Stages
+// with a timing group are timed into `timer` under it.
+Status RunStages(const std::vector<std::unique_ptr<Stage>>& stages, Tick step, Tick end,
+                 const bool& stop, StageTimer& timer,
+                 const std::function<void(Tick)>& after_tick = {});
 
 }  // namespace uavtb::scenarios

@@ -1,9 +1,9 @@
+#include "uavtb/control/radio_link.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "uavtb/control/leader_select.h"
-#include "uavtb/control/radio_link.h"
 #include "uavtb/core/frames.h"
 
 namespace uavtb::control {
@@ -20,7 +20,7 @@ VehicleState Leader() {
   return s;
 }
 
-TEST(LeaderLinkTest, MessagesCarryTheNavigationStateWithBoundedNoise) {
+TEST(RadioLinkTest, MessagesCarryTheNavigationStateWithBoundedNoise) {
   RadioOptions opt;
   RadioLink link(opt, 7, "leader/follower");
   double sum = 0, sum_sq = 0;
@@ -39,7 +39,7 @@ TEST(LeaderLinkTest, MessagesCarryTheNavigationStateWithBoundedNoise) {
   EXPECT_LT(std::abs(sum / n), 0.6);
 }
 
-TEST(LeaderLinkTest, SameSeedSameMessagesOtherInstanceOtherNoise) {
+TEST(RadioLinkTest, SameSeedSameMessagesOtherInstanceOtherNoise) {
   RadioOptions opt;
   RadioLink a(opt, 1, "leader/f1"), b(opt, 1, "leader/f1"), c(opt, 1, "leader/f2");
   const RadioMessage ma = a.Send(0, Leader()), mb = b.Send(0, Leader()), mc = c.Send(0, Leader());
@@ -47,7 +47,7 @@ TEST(LeaderLinkTest, SameSeedSameMessagesOtherInstanceOtherNoise) {
   EXPECT_NE(ma.p_world, mc.p_world);
 }
 
-TEST(LeaderLinkTest, ScheduledDropoutsCoverTheirIntervals) {
+TEST(RadioLinkTest, ScheduledDropoutsCoverTheirIntervals) {
   RadioOptions opt;
   opt.dropout_every_s = 10;
   opt.dropout_s = 1;
@@ -60,7 +60,7 @@ TEST(LeaderLinkTest, ScheduledDropoutsCoverTheirIntervals) {
   EXPECT_TRUE(link.InDropout(FromSeconds(15.5)));
 }
 
-TEST(LeaderLinkTest, EstimateStateFollowsTheMessageAge) {
+TEST(RadioLinkTest, EstimateStateFollowsTheMessageAge) {
   RadioOptions opt;  // fresh 0.5 s, coast 2 s
   RadioMessage m;
   m.stamp = FromSeconds(10);
@@ -70,29 +70,7 @@ TEST(LeaderLinkTest, EstimateStateFollowsTheMessageAge) {
   EXPECT_EQ(RadioEstimate(opt, m, FromSeconds(10.4)).stamp, m.stamp);
 }
 
-LeaderEstimate In(TrackState s, double x) {
-  LeaderEstimate e;
-  e.state = s;
-  e.p_world = Vec3(x, 0, 0);
-  return e;
-}
-
-TEST(LeaderLinkTest, BothPrefersFreshInformation) {
-  const auto vision_tracked = In(TrackState::kTracked, 1),
-             vision_coasting = In(TrackState::kCoasting, 2);
-  const auto radio_tracked = In(TrackState::kTracked, 3),
-             radio_coasting = In(TrackState::kCoasting, 4);
-  EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_tracked, radio_tracked).p_world.x(), 1);
-  EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_coasting, radio_tracked).p_world.x(), 3);
-  EXPECT_EQ(SelectLeader(LeaderSource::kBoth, vision_coasting, radio_coasting).p_world.x(), 2);
-  EXPECT_EQ(SelectLeader(LeaderSource::kBoth, std::nullopt, radio_coasting).p_world.x(), 4);
-  EXPECT_EQ(SelectLeader(LeaderSource::kBoth, std::nullopt, std::nullopt).state, TrackState::kLost);
-  EXPECT_EQ(SelectLeader(LeaderSource::kVision, std::nullopt, radio_tracked).state,
-            TrackState::kLost);
-  EXPECT_EQ(SelectLeader(LeaderSource::kRadio, vision_tracked, radio_coasting).p_world.x(), 4);
-}
-
-TEST(LeaderLinkTest, BadOptionsAreNamed) {
+TEST(RadioLinkTest, BadOptionsAreNamed) {
   RadioOptions opt;
   EXPECT_TRUE(opt.Validate().ok());
   opt.rate_hz = 0;

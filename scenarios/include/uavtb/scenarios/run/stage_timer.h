@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "uavtb/scenarios/runner.h"
+#include "uavtb/scenarios/report.h"
 
 namespace uavtb::scenarios {
 
