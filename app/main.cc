@@ -18,6 +18,7 @@
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/scenarios/runner.h"
 #include "uavtb/workflows/regress.h"
+#include "uavtb/workflows/sweep.h"
 #include "uavtb/workflows/tools.h"
 #include "uavtb/workflows/tune.h"
 
@@ -133,6 +134,17 @@ int RunTune(const std::string& file, const uavtb::workflows::TuneOptions& option
                 spec->cost[k].first.c_str(), r->held_out_default[k], r->held_out_best[k]);
   }
   std::printf("  outputs: %s (tune.csv, tune.json, best.yaml, cost.png)\n",
+              r->out_dir.string().c_str());
+  return kExitPass;
+}
+
+int RunSweep(const std::string& file, const uavtb::workflows::SweepOptions& options) {
+  auto spec = uavtb::workflows::LoadSweepSpec(file);
+  if (!spec.ok()) return ExitFor(spec.status());
+  auto r = uavtb::workflows::RunSweep(spec.value(), options);
+  if (!r.ok()) return ExitFor(r.status());
+  std::fputs(uavtb::workflows::SweepSummary(spec.value(), r.value()).c_str(), stdout);
+  std::printf("  outputs: %s (sweep.csv, sweep.json, report.html, sweep_<metric>.png)\n",
               r->out_dir.string().c_str());
   return kExitPass;
 }
@@ -265,6 +277,18 @@ int main(int argc, char** argv) {
   tune->add_option("--batch-command", tune_options.batch_command,
                    "run each batch through CMD BATCH_FILE instead of locally (docs/cluster.md)");
 
+  std::string sweep_file;
+  uavtb::workflows::SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Fly a scenario over a grid of key values and seeds; breakdown points (docs/sweep.md)");
+  sweep->add_option("spec", sweep_file, "sweep spec YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep->add_option("-j,--jobs", sweep_options.jobs, "runs at a time (default: the core count)")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_option("--out", sweep_options.out_dir, "output folder (default out/sweep/<name>)");
+
   std::string worker_spec, worker_batch;
   int worker_task = 0;
   CLI::App* tune_worker = app.add_subcommand(
@@ -347,6 +371,15 @@ int main(int argc, char** argv) {
       return RunTune(tune_file, tune_options);
     }
     if (*tune_worker) return RunTuneWorker(worker_spec, worker_batch, worker_task);
+    if (*sweep) {
+      if (sweep->count("--jobs") == 0) {
+        sweep_options.jobs = std::max(1u, std::thread::hardware_concurrency());
+      }
+      sweep_options.progress = !quiet && ::isatty(STDERR_FILENO);
+      std::error_code ec;
+      sweep_options.uavtb = std::filesystem::read_symlink("/proc/self/exe", ec);
+      return RunSweep(sweep_file, sweep_options);
+    }
     if (*inject) {
       if (*inject_seed_opt) inject_options.seed = inject_seed;
       return Inject(chain_file, inject_options);

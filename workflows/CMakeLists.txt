@@ -1,9 +1,10 @@
-# What users do with runs (docs/design.md, Layout): regress, datagen, tune,
+# What users do with runs (docs/design.md, Layout): regress, sweep, datagen, tune,
 # the leader paper's databases and tables, the inject and gallery tools, and
 # the one process pool they share.
 add_library(uavtb_workflows
   src/common/json_file.cc
   src/common/process_pool.cc
+  src/common/run_child.cc
   src/datagen/datagen.cc
   src/datagen/dataset.cc
   src/datagen/draws.cc
@@ -19,13 +20,15 @@ add_library(uavtb_workflows
   src/regress/baseline.cc
   src/regress/regress.cc
   src/regress/reports.cc
+  src/sweep/outputs.cc
+  src/sweep/spec.cc
+  src/sweep/sweep.cc
   src/tools/gallery.cc
   src/tools/inject.cc
   src/tune/batch.cc
   src/tune/outputs.cc
   src/tune/spec.cc
-  src/tune/tune.cc
-)
+  src/tune/tune.cc)
 target_include_directories(uavtb_workflows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(uavtb_workflows PRIVATE UAVTB_SOURCE_DIR="${UAVTB_SOURCE_DIR}"

@@ -12,3 +12,5 @@ target_compile_definitions(leader_paper_test PRIVATE UAVTB_CLI="$<TARGET_FILE:ua
 add_dependencies(leader_paper_test uavtb)
 uavtb_add_test(workflows_common_test SOURCES common/process_pool_test.cc common/json_file_test.cc
   LIBS uavtb_workflows LABELS unit)
+# Sweep specs, the grid and the breakdown rule.
+uavtb_add_test(sweep_test SOURCES sweep/sweep_test.cc LIBS uavtb_workflows LABELS unit)

@@ -71,6 +71,12 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     for (double v : s.y) ry.Add(v);
   }
   for (const auto& h : spec.hlines) ry.Add(h.first);
+  for (const auto& v : spec.vlines) rx.Add(v.x);
+  for (const auto& b : spec.bands) {
+    for (double v : b.x) rx.Add(v);
+    for (double v : b.lo) ry.Add(v);
+    for (double v : b.hi) ry.Add(v);
+  }
   rx.Fix();
   ry.Fix();
   // Margins so lines do not touch the frame.
@@ -115,7 +121,35 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     PutText(img, label, cv::Point(b.x - 4, a.y - 6), 0.45, 2, 0);
   }
 
+  for (size_t k = 0; k < spec.vlines.size(); ++k) {
+    const auto& v = spec.vlines[k];
+    const cv::Point a(to_px(v.x, ry.hi)), b(to_px(v.x, ry.lo));
+    for (int y = a.y; y < b.y; y += 12) {
+      cv::line(img, cv::Point(a.x, y), cv::Point(a.x, std::min(y + 6, b.y)), v.color, 2);
+    }
+    // The label inside the area, on the side of the line with more room.
+    const bool right_half = a.x > area.x + area.width / 2;
+    PutText(img, v.label,
+            cv::Point(a.x + (right_half ? -6 : 6), b.y - 34 - 16 * static_cast<int>(k)), 0.45,
+            right_half ? 2 : 0, 0);
+  }
   cv::Mat plot = img(area);
+  for (const auto& band : spec.bands) {
+    std::vector<cv::Point> poly;
+    const size_t n = std::min({band.x.size(), band.lo.size(), band.hi.size()});
+    for (size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(band.x[i]) || !std::isfinite(band.hi[i])) continue;
+      poly.emplace_back(cv::Point(to_px(band.x[i], band.hi[i])) - area.tl());
+    }
+    for (size_t i = n; i-- > 0;) {
+      if (!std::isfinite(band.x[i]) || !std::isfinite(band.lo[i])) continue;
+      poly.emplace_back(cv::Point(to_px(band.x[i], band.lo[i])) - area.tl());
+    }
+    if (poly.size() < 3) continue;
+    cv::Mat layer = plot.clone();
+    cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{poly}, band.color, cv::LINE_AA);
+    cv::addWeighted(layer, 0.25, plot, 0.75, 0, plot);
+  }
   for (const auto& s : spec.series) {
     std::vector<cv::Point> pts;
     const size_t n = std::min(s.x.size(), s.y.size());

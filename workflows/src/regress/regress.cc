@@ -1,8 +1,5 @@
 #include "uavtb/workflows/regress.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -20,8 +17,7 @@
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/workflows/process_pool.h"
-
-extern char** environ;
+#include "uavtb/workflows/run_child.h"
 
 namespace uavtb::workflows {
 namespace {
@@ -80,36 +76,6 @@ StatusOr<std::vector<Job>> FindJobs(const RegressOptions& o, int* skipped) {
   return jobs;
 }
 
-// Starts `uavtb run` for one job with its output in dir and its log in dir/run.log.
-// In a pool child: `uavtb run` of one job, its output in <dir>/run.log.
-int ExecRun(const RegressOptions& o, const Job& job, const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const std::string log = (dir / "run.log").string();
-  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) return 3;
-  ::dup2(fd, 1);
-  ::dup2(fd, 2);
-  ::close(fd);
-  std::vector<std::string> args = {o.uavtb.string(),         "run",   job.file.string(), "--seed",
-                                   std::to_string(job.seed), "--out", dir.string(),      "-q"};
-  if (!o.video) args.push_back("--no-video");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  ::execv(argv[0], argv.data());
-  std::fprintf(stderr, "uavtb: cannot start %s: %s\n", argv[0], std::strerror(errno));
-  return 127;
-}
-
-std::string LastLines(const std::string& text, int n) {
-  size_t pos = text.size();
-  for (int i = 0; i <= n && pos != std::string::npos && pos > 0; ++i) {
-    pos = text.rfind('\n', pos - 1);
-  }
-  return pos == std::string::npos ? text : text.substr(pos + 1);
-}
-
 // Metrics and expectation checks from a finished run's report.json.
 // `how`: how the child ended (ChildExit::Describe).
 void ReadReport(RegressRun& run, const std::string& how) {
@@ -166,7 +132,12 @@ StatusOr<RegressResult> Regress(const RegressOptions& o) {
   }
   ProcessPoolCallbacks cb;
   cb.on_start = [&](int task) { started[task] = std::chrono::steady_clock::now(); };
-  cb.child = [&](int task, int) { return ExecRun(o, (*jobs)[task], result.runs[task].dir); };
+  cb.child = [&](int task, int) {
+    const Job& job = (*jobs)[task];
+    return ExecUavtbRun(
+        o.uavtb, job.file, job.seed, result.runs[task].dir,
+        o.video ? std::vector<std::string>{} : std::vector<std::string>{"--no-video"});
+  };
   cb.on_exit = [&](const ChildExit& e) {
     RegressRun& run = result.runs[e.task];
     run.wall_s =

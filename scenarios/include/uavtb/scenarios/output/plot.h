@@ -1,6 +1,6 @@
 // Small line-plot renderer on OpenCV (PNG output for reports): axes with
 // "nice" ticks, grid, title, axis labels, legend, horizontal reference lines
-// and shaded x-intervals. Enough for trajectories and error-over-time plots.
+// shaded x-intervals and bands. Enough for trajectories and error-over-time plots.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +22,13 @@ struct PlotSeries {
   bool points = false;      // a dot per point and no line (scatter plots)
 };
 
+// A filled band between two curves over the same x (the spread of several
+// seeds around their median), drawn under the series, half transparent.
+struct PlotBand {
+  std::vector<double> x, lo, hi;
+  cv::Scalar color = cv::Scalar(200, 80, 30);  // BGR
+};
+
 // A shaded x-interval (an event, an excluded settling time) with a label.
 struct PlotShade {
   double x0 = 0, x1 = 0;
@@ -34,7 +41,15 @@ struct PlotSpec {
   int width = 900, height = 600;
   bool equal_aspect = false;  // same metres per pixel on both axes (top-down maps)
   std::vector<PlotSeries> series;
+  std::vector<PlotBand> bands;
   std::vector<std::pair<double, std::string>> hlines;  // y value, label
+  // Dashed vertical lines in a colour of their own: x value, label, colour.
+  struct VLine {
+    double x = 0;
+    std::string label;
+    cv::Scalar color = cv::Scalar(90, 90, 90);
+  };
+  std::vector<VLine> vlines;
   std::vector<PlotShade> shaded;
 };
 
