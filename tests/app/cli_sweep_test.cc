@@ -69,24 +69,46 @@ TEST_F(CliSweepTest, TheFastSweepWritesItsTablePlotsAndBreakdowns) {
   EXPECT_EQ(ReadText(dir_ / "ref" / "sweep.csv"), csv);
 }
 
+// The reports a sweep's runs have written so far.
+int Reports(const fs::path& out) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(out, ec)) {
+    n += e.path().filename() == "report.json";
+  }
+  return n;
+}
+
 TEST_F(CliSweepTest, KilledAtARandomMomentThenResumedWritesTheSameTable) {
   ASSERT_EQ(Reference().exit_code, 0) << reference_.output;
+  // One run at a time, killed at a random moment of the first run or, when
+  // that ends first, as soon as its report is there: the second run has then
+  // just started, so the sweep is always caught half done, whatever the load
+  // of the machine. The moment is printed so that a failure can be
+  // reproduced.
   std::random_device device;
-  std::uniform_real_distribution<double> when(0.1, 0.8);
+  std::uniform_real_distribution<double> when(0.05, 1.0);
   const double delay_s = when(device) * reference_s_;
-  std::printf("killing after %.2f s of %.2f s\n", delay_s, reference_s_);
   const fs::path out = dir_ / "killed";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     ::setpgid(0, 0);  // its own group, so the kill takes its runs too
     const std::string spec = Spec(), out_s = out.string();
-    ::execl(UAVTB_CLI, UAVTB_CLI, "sweep", spec.c_str(), "--out", out_s.c_str(), "-j", "2",
+    ::execl(UAVTB_CLI, UAVTB_CLI, "sweep", spec.c_str(), "--out", out_s.c_str(), "-j", "1",
             static_cast<char*>(nullptr));
     std::_Exit(127);
   }
   ::setpgid(pid, pid);
-  std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+             delay_s &&
+         Reports(out) == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("killed after %.2f s (planned %.2f s), %d report(s) written\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              delay_s, Reports(out));
   ::kill(-pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
