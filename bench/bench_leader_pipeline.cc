@@ -117,7 +117,7 @@ void BM_LeaderPipeline(benchmark::State& state) {
   }
   const auto mean = [&](LeaderStage s) { return sum[static_cast<int>(s)] / std::max(n, 1L); };
   double target = 0;
-  for (const LeaderStage s : {LeaderStage::kGrey, LeaderStage::kStabilize, LeaderStage::kBgsub,
+  for (const LeaderStage s : {LeaderStage::kGrey, LeaderStage::kNoise, LeaderStage::kStabilize, LeaderStage::kBgsub,
                               LeaderStage::kBlob, LeaderStage::kIdentify, LeaderStage::kPose}) {
     state.counters[std::string(perception::LeaderStageName(s)) + "_ms"] = mean(s);
     target += mean(s);

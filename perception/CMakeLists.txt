@@ -4,6 +4,7 @@ add_library(uavtb_perception
   src/bgsub/frame_difference.cc
   src/bgsub/mixture_of_gaussians.cc
   src/detect/color_blob_detector.cc
+  src/detect/figure_ground.cc
   src/detect/subpixel_extent.cc
   src/identify/feature_identifier.cc
   src/identify/moment_identifier.cc
@@ -23,6 +24,7 @@ add_library(uavtb_perception
   src/pose/pose_table.cc
   src/pose/pose_table_file.cc
   src/segment/foreground.cc
+  src/segment/noise.cc
   src/stabilize/stabilizer.cc
   src/track/leader_tracker.cc
   src/track/mean_shift_tracker.cc)

@@ -1,5 +1,6 @@
 uavtb_add_test(perception_test
-  SOURCES detect/color_blob_detector_test.cc track/leader_tracker_test.cc
+  SOURCES detect/color_blob_detector_test.cc detect/figure_ground_test.cc segment/noise_test.cc
+          track/leader_tracker_test.cc
           pipeline/range_bias_test.cc pipeline/color_blob_pipeline_test.cc
   LIBS uavtb_perception uavtb_test_support opencv_imgproc
   LABELS unit)

@@ -5,14 +5,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "bgsub/ego_warp.h"
+#include "uavtb/core/frames.h"
 #include "uavtb/perception/dm642/bgsub.h"
 #include "uavtb/perception/dm642/components.h"
 #include "uavtb/perception/dm642/coverage.h"
+#include "uavtb/perception/dm642/filters.h"
 #include "uavtb/perception/dm642/morphology.h"
 #include "uavtb/perception/pipeline/leader_moments_internal.h"
 
@@ -262,6 +265,21 @@ class Dm642Kernels final : public LeaderKernels {
   StatusOr<std::unique_ptr<MeanShiftTracker>> MeanShift(
       const MeanShiftTrackerOptions& o) const override {
     return CreateDm642MeanShiftTracker(o);
+  }
+  // IMGLIB's 3 x 3 median (filters.h), the first and last rows and columns
+  // copied. The median of nine samples of white Gaussian noise keeps
+  // sqrt(pi / 18) = 0.42 of its deviation.
+  cv::Mat Prefilter(const cv::Mat& grey, double /*sigma*/, const NoiseAdaptOptions& /*adapt*/,
+                    double* residual_ratio) const override {
+    cv::Mat out = grey.clone();
+    for (int y = 1; y + 1 < grey.rows; ++y) {
+      dm642_median_3x3_line(grey.ptr<dm642_u8>(y - 1), grey.ptr<dm642_u8>(y),
+                            grey.ptr<dm642_u8>(y + 1), out.ptr<dm642_u8>(y), grey.cols);
+      out.at<uchar>(y, 0) = grey.at<uchar>(y, 0);
+      out.at<uchar>(y, grey.cols - 1) = grey.at<uchar>(y, grey.cols - 1);
+    }
+    *residual_ratio = std::sqrt(kPi / 18.0);
+    return out;
   }
 };
 

@@ -41,6 +41,8 @@ const char* LeaderStageName(LeaderStage stage) {
   switch (stage) {
     case LeaderStage::kGrey:
       return "grey";
+    case LeaderStage::kNoise:
+      return "noise";
     case LeaderStage::kStabilize:
       return "stabilize";
     case LeaderStage::kBgsub:
@@ -62,7 +64,7 @@ const char* LeaderStageName(LeaderStage stage) {
 Status LeaderMomentsOptions::Validate() const {
   for (const Status& s :
        {stabilizer.Validate(), frame_difference.Validate(), approx_median.Validate(),
-        mixture.Validate(), mean_shift.Validate(), tracker.Validate()}) {
+        mixture.Validate(), mean_shift.Validate(), tracker.Validate(), adapt.Validate()}) {
     if (!s.ok()) return s;
   }
   if (Status s = InRange("threshold", threshold, 0, 254); !s.ok()) return s;

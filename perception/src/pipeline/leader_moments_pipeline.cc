@@ -37,6 +37,13 @@ class FloatKernels final : public LeaderKernels {
   std::vector<std::pair<int, cv::Rect>> Components(const cv::Mat& mask) const override {
     return ComponentBoxes(mask);
   }
+  cv::Mat Prefilter(const cv::Mat& grey, double sigma, const NoiseAdaptOptions& adapt,
+                    double* residual_ratio) const override {
+    cv::Mat out;
+    cv::GaussianBlur(grey, out, cv::Size(), adapt.SmoothingPx(sigma));
+    *residual_ratio = adapt.ResidualSigma(sigma) / sigma;
+    return out;
+  }
   StatusOr<std::unique_ptr<MeanShiftTracker>> MeanShift(
       const MeanShiftTrackerOptions& o) const override {
     return CreateMeanShiftTracker(o);
@@ -100,6 +107,8 @@ LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
     cv::Mat grey = image;
     if (image.type() == CV_8UC3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     clock.Lap(LeaderStage::kGrey);
+    grey = AdaptToNoise(grey);
+    clock.Lap(LeaderStage::kNoise);
     const EgoMotion motion = stabilizer_->Update(grey);
     const cv::Matx33d* H = motion.valid ? &motion.H_curr_prev : nullptr;
     clock.Lap(LeaderStage::kStabilize);
@@ -120,6 +129,24 @@ LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
   LeaderEstimate estimate = tracker_.Update(detections_, frame.camera_model, ego, frame.stamp);
   clock.Lap(LeaderStage::kFilter);
   return estimate;
+}
+
+// The noise front end: the grey frame's noise followed over frames; above
+// the floor, the frame smoothed and the silhouette's threshold raised to
+// threshold_k deviations of the noise left (never below the paper's T).
+cv::Mat MomentsPipeline::AdaptToNoise(const cv::Mat& grey) {
+  if (!opt_.adapt.enabled) return grey;
+  constexpr int kRowStep = 4;  // a quarter of the rows: 0.1 ms at 640 x 480, within 2 %
+  noise_sigma_ = noise_.Update(EstimateNoiseSigma(grey, kRowStep));
+  blob_opt_.threshold = opt_.threshold;
+  if (!(opt_.adapt.SmoothingPx(noise_sigma_) > 0)) return grey;
+  double ratio = 1.0;
+  cv::Mat smoothed = kernels_->Prefilter(grey, noise_sigma_, opt_.adapt, &ratio);
+  blob_opt_.threshold = std::max(
+      opt_.threshold,
+      static_cast<int>(std::ceil(opt_.adapt.threshold_k * ratio * noise_sigma_)));
+  blob_opt_.threshold = std::min(blob_opt_.threshold, 254);
+  return smoothed;
 }
 
 // Tracking: predict the window, cut the silhouette against the model's

@@ -1,8 +1,13 @@
 #include "uavtb/perception/segment/noise.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <string>
+#include <tuple>
+
+#include "uavtb/core/frames.h"
 
 namespace uavtb::perception {
 
@@ -33,6 +38,31 @@ double EstimateNoiseSigma(const cv::Mat& image, int row_step, const cv::Mat& mas
     seen += h[v];
   }
   return 255.0;
+}
+
+Status NoiseAdaptOptions::Validate() const {
+  for (const auto& [name, value] : {std::tuple{"noise_floor", noise_floor}, {"threshold_k", threshold_k}}) {
+    if (!(value >= 0) || !std::isfinite(value)) {
+      return Status::Error(std::string("adapt: ") + name + " must be >= 0, got " + FormatNumber(value));
+    }
+  }
+  if (!(blur_ratio > 0) || !std::isfinite(blur_ratio)) {
+    return Status::Error("adapt: blur_ratio must be > 0, got " + FormatNumber(blur_ratio));
+  }
+  if (!(max_blur_px >= 0.8 && max_blur_px <= 10)) {
+    return Status::Error("adapt: max_blur_px must be in [0.8, 10], got " + FormatNumber(max_blur_px));
+  }
+  return Status::Ok();
+}
+
+double NoiseAdaptOptions::SmoothingPx(double sigma) const {
+  if (!enabled || !(sigma > noise_floor)) return 0.0;
+  return std::clamp(sigma / blur_ratio, 0.8, max_blur_px);
+}
+
+double NoiseAdaptOptions::ResidualSigma(double sigma) const {
+  const double s = SmoothingPx(sigma);
+  return s > 0 ? sigma / (2.0 * std::sqrt(kPi) * s) : sigma;
 }
 
 }  // namespace uavtb::perception

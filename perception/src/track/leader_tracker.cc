@@ -61,6 +61,11 @@ LeaderTracker::LeaderTracker(const LeaderTrackerOptions& options) : opt_(options
 
 void LeaderTracker::Reset() { *this = LeaderTracker(opt_); }
 
+std::optional<Vec3> LeaderTracker::PredictedPosition(Tick stamp) const {
+  if (!initialised_) return std::nullopt;
+  return Vec3(x_.head<3>() + ToSeconds(stamp - last_stamp_) * x_.tail<3>());
+}
+
 double LeaderTracker::SpanM(double los_azimuth_rad) const {
   if (!opt_.quad_x_aspect || !heading_valid_) return opt_.leader_span_m;
   // Rotor axes at body angles 45° + k·90°, radius a. Seen along a horizontal

@@ -74,7 +74,8 @@ void Parser::ParseCamera(const Value& item) {
 
 PerceptionConfig Parser::ParsePerception(const Value& block, const CameraConfig& camera) {
   PerceptionConfig p;
-  Keys allowed = {"pipeline", "latency_ms", "target", "detector", "tracker"};
+  Keys allowed = {"pipeline", "latency_ms", "target", "detector", "tracker", "adapt"};
+  allowed.insert(allowed.end(), ColorBlobKeys().begin(), ColorBlobKeys().end());
   allowed.insert(allowed.end(), LeaderMomentsKeys().begin(), LeaderMomentsKeys().end());
   const std::optional<Map> m = Map::Open(block, allowed, {"target"});
   if (!m) return p;
@@ -87,7 +88,7 @@ PerceptionConfig Parser::ParsePerception(const Value& block, const CameraConfig&
   }
   // Each pipeline's own keys; `tracker` (the Kalman filter) is shared.
   const bool moments = p.pipeline == "leader_moments";
-  const Keys& foreign = moments ? Keys{"detector"} : LeaderMomentsKeys();
+  const Keys& foreign = moments ? ColorBlobKeys() : LeaderMomentsKeys();
   for (const std::string_view key : foreign) {
     if (m->Has(key) && !doc_.failed()) {
       m->Get(key)->Fail("key '" + std::string(key) + "' is not used by pipeline " + p.pipeline);
@@ -105,6 +106,12 @@ PerceptionConfig Parser::ParsePerception(const Value& block, const CameraConfig&
   CheckOptions(*m, "detector", o.detector.Validate());
   ReadFields(*m, "tracker", kTrackerFields, o.tracker);
   CheckOptions(*m, "tracker", o.tracker.Validate());
+  ReadFields(*m, "adapt", kAdaptFields, o.adapt);
+  CheckOptions(*m, "adapt", o.adapt.Validate());
+  ReadFields(*m, "figure_ground", kFigureGroundFields, o.figure_ground);
+  CheckOptions(*m, "figure_ground", o.figure_ground.Validate());
+  m->Read("confirm_frames", o.confirm_frames, Closed(1, 30));
+  m->Read("partial_width", o.partial_width, Closed(0, 1));
   if (!doc_.failed() && !o.Validate().ok()) block.Fail(o.Validate().message());
   return p;
 }

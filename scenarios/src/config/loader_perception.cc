@@ -274,6 +274,11 @@ const Keys& LeaderMomentsKeys() {
   return kKeys;
 }
 
+const Keys& ColorBlobKeys() {
+  static const Keys kKeys = {"detector", "figure_ground", "confirm_frames", "partial_width"};
+  return kKeys;
+}
+
 void ReadLeaderMoments(const Map& m, const fs::path& base_dir, LeaderMomentsConfig& out) {
   LeaderMomentsOptions& o = out.options;
   std::string bgsub = perception::BgsubMethodName(o.bgsub);
@@ -298,6 +303,8 @@ void ReadLeaderMoments(const Map& m, const fs::path& base_dir, LeaderMomentsConf
   Check(m, "approx_median", o.approx_median.Validate());
   ReadFields(m, "mog", kMogFields, o.mixture);
   Check(m, "mog", o.mixture.Validate());
+  ReadFields(m, "adapt", kAdaptFields, o.adapt);
+  Check(m, "adapt", o.adapt.Validate());
   ReadFields(m, "segment", kSegmentFields, o);
   ReadFields(m, "identification", kIdentificationFields, o);
   ReadFields(m, "mean_shift", kMeanShiftFields, o.mean_shift);

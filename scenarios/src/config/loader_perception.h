@@ -14,6 +14,8 @@ namespace uavtb::scenarios {
 // Keys a perception block may hold for pipeline leader_moments, beyond
 // pipeline, latency_ms, target and tracker (which color_blob shares).
 const yaml_reader::Keys& LeaderMomentsKeys();
+// The colour-blob pipeline's own keys (besides the shared tracker and adapt).
+const yaml_reader::Keys& ColorBlobKeys();
 
 // Reads the leader_moments keys of perception block `m` into `out`. A table
 // file (`db: PATH`, relative to `base_dir`) is loaded to check that its

@@ -163,6 +163,10 @@ TEST(OptionTablesTest, CoverEveryOptionsField) {
   EXPECT_EQ(sizeof(control::FormationOptions), sizeof(Vec3) + 13 * sizeof(double))
       << "FormationOptions" << kHint;
   EXPECT_EQ(sizeof(sim::WindOptions), sizeof(Vec3) + 3 * sizeof(double)) << "WindOptions" << kHint;
+  EXPECT_EQ(sizeof(perception::NoiseAdaptOptions), 5 * sizeof(double))  // bool + padding, 4 doubles
+      << "NoiseAdaptOptions" << kHint;
+  EXPECT_EQ(sizeof(perception::FigureGroundOptions), 11 * sizeof(double))  // 10 doubles, int + padding
+      << "FigureGroundOptions" << kHint;
   // Injector options (option_fields.h and docs/injectors.md).
   EXPECT_EQ(sizeof(render::GaussianNoiseOptions), 2 * sizeof(double));
   EXPECT_EQ(sizeof(render::SpeckleNoiseOptions), sizeof(double));

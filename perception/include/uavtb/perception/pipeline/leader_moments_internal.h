@@ -115,6 +115,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   const LeaderWork& last_work() const override { return work_; }
 
  private:
+  cv::Mat AdaptToNoise(const cv::Mat& grey);
   // Tracking.
   std::optional<Blob> Track(const render::Frame& frame, const cv::Mat& grey, const cv::Matx33d* H,
                             StageClock& clock);
@@ -148,6 +149,8 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   std::unique_ptr<Stabilizer> stabilizer_;
   std::unique_ptr<BackgroundSubtractor> subtractor_;
   std::unique_ptr<MeanShiftTracker> mean_shift_;
+  NoiseTracker noise_;
+  double noise_sigma_ = 0;
   LeaderTracker tracker_;
   std::optional<Vec3> expected_;
   bool tracking_ = false;

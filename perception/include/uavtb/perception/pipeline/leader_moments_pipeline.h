@@ -49,6 +49,7 @@
 #include "uavtb/perception/bgsub/background_subtractor.h"
 #include "uavtb/perception/pipeline/pipeline.h"
 #include "uavtb/perception/pose/pose_table.h"
+#include "uavtb/perception/segment/noise.h"
 #include "uavtb/perception/stabilize/stabilizer.h"
 #include "uavtb/perception/track/leader_tracker.h"
 #include "uavtb/perception/track/mean_shift_tracker.h"
@@ -71,6 +72,13 @@ struct LeaderMomentsOptions {
     o.min_inliers = 12;
     return o;
   }();
+  // The noise-aware front end (docs/leader_loop.md, under camera defects):
+  // the grey frame's noise sigma (segment/noise.h, followed over frames);
+  // above adapt.noise_floor the frame every stage reads is smoothed
+  // (LeaderKernels::Prefilter) and the silhouette's threshold is at least
+  // adapt.threshold_k deviations of the noise left. enabled false: the
+  // paper's fixed threshold on the raw frame.
+  NoiseAdaptOptions adapt;
   BgsubMethod bgsub = BgsubMethod::kApproxMedian;
   FrameDifferenceOptions frame_difference;
   ApproxMedianOptions approx_median;
@@ -178,6 +186,12 @@ class LeaderKernels {
   // Area and box of each 8-connected component of a CV_8UC1 mask (nonzero
   // set), in the raster order of their first pixels.
   virtual std::vector<std::pair<int, cv::Rect>> Components(const cv::Mat& mask) const = 0;
+  // The grey frame smoothed against noise of `sigma` grey levels as
+  // `adapt` says (float: a Gaussian of adapt.SmoothingPx(sigma); DM642:
+  // IMGLIB's 3 x 3 median), and the fraction of the noise's deviation left
+  // in it. Called only when adapt.SmoothingPx(sigma) > 0.
+  virtual cv::Mat Prefilter(const cv::Mat& grey, double sigma, const NoiseAdaptOptions& adapt,
+                            double* residual_ratio) const = 0;
   // The hue (colour frames) or grey (CV_8UC1) tracker of mean_shift_tracker.h.
   // Errors: options that fail Validate() or that the kernels cannot run.
   virtual StatusOr<std::unique_ptr<MeanShiftTracker>> MeanShift(
@@ -206,8 +220,8 @@ struct LeaderRelativePose {
 
 // Per-stage wall time of the last Process call (bench and timing only;
 // nothing depends on it).
-enum class LeaderStage { kGrey, kStabilize, kBgsub, kBlob, kIdentify, kTrack, kPose, kFilter };
-inline constexpr int kLeaderStageCount = 8;
+enum class LeaderStage { kGrey, kNoise, kStabilize, kBgsub, kBlob, kIdentify, kTrack, kPose, kFilter };
+inline constexpr int kLeaderStageCount = 9;
 const char* LeaderStageName(LeaderStage stage);
 
 // What the last Process call worked on (the DM642 timing model's inputs,

@@ -13,7 +13,9 @@
 
 #include "uavtb/core/status.h"
 #include "uavtb/perception/detect/detector.h"
+#include "uavtb/perception/detect/figure_ground.h"
 #include "uavtb/perception/messages.h"
+#include "uavtb/perception/segment/noise.h"
 #include "uavtb/perception/track/leader_tracker.h"
 #include "uavtb/render/frame.h"
 
@@ -64,10 +66,31 @@ class LeaderPipeline {
   }
 };
 
-// "color_blob": ColorBlob detector + LeaderTracker.
+// "color_blob": ColorBlob detector + LeaderTracker, with a front end that
+// adapts to the camera (docs/pipelines.md, color_blob under camera defects):
+// the frame's noise sigma (segment/noise.h, followed over frames) and a
+// prior, where the leader is expected (the track's prediction, else the
+// controller's expected target) and how wide it is there. Without a prior
+// a clean frame goes through the colour box alone and a noisy one gives
+// nothing. With one, a noisy frame (sigma above
+// adapt.noise_floor) goes to the figure-ground detector
+// (detect/figure_ground.h) in a window around the prior; a clean one to the
+// colour box too, whose detection nearest the prior is taken unless the
+// figure-ground blob there is wider than it by more than partial_width
+// (part of the livery hidden, or its colour washed out by blur or JPEG). A
+// track that starts from figure-ground detections needs confirm_frames
+// consecutive ones near the same point (a noise blob seldom lasts two
+// frames). adapt.enabled false: the colour box alone, as before.
 struct ColorBlobPipelineOptions {
   ColorBlobOptions detector;
   LeaderTrackerOptions tracker;
+  // enabled false: the colour box alone, as before adaptation.
+  NoiseAdaptOptions adapt;
+  FigureGroundOptions figure_ground;
+  // A clean frame's colour box narrower than this fraction of the
+  // figure-ground blob at the same place is a part of the leader.
+  double partial_width = 0.85;
+  int confirm_frames = 2;
   Status Validate() const;
 };
 std::unique_ptr<LeaderPipeline> CreateColorBlobPipeline(const ColorBlobPipelineOptions& options);

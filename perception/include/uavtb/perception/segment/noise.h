@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "uavtb/core/status.h"
+
 namespace uavtb::perception {
 
 // Sigma in grey levels of a CV_8UC1 or CV_8UC3 image (the channels' pairs
@@ -34,6 +36,26 @@ class NoiseTracker {
   double alpha_;
   double level_ = 0;
   bool started_ = false;
+};
+
+// How a front end adapts to the noise it estimates (both leader
+// pipelines; docs/pipelines.md, under camera defects). Above noise_floor
+// the frame is smoothed by a Gaussian of sigma / blur_ratio px, within
+// [0.8, max_blur_px] (the smoothing ForegroundMask uses, capped for a
+// target a few pixels tall), and thresholds on the smoothed frame are at
+// least threshold_k deviations of the noise left in it.
+struct NoiseAdaptOptions {
+  bool enabled = true;
+  double noise_floor = 3.0;  // grey levels
+  double blur_ratio = 16;
+  double max_blur_px = 1.5;
+  double threshold_k = 4.0;
+  Status Validate() const;
+  // The smoothing of a frame of noise `sigma` (0: none, at or below the floor).
+  double SmoothingPx(double sigma) const;
+  // The noise left after that smoothing: white noise through a Gaussian of
+  // s px keeps 1 / (2 sqrt(pi) s) of its deviation.
+  double ResidualSigma(double sigma) const;
 };
 
 }  // namespace uavtb::perception

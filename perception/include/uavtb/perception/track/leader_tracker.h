@@ -12,6 +12,8 @@
 // (ARCHITECTURE.md: a lost track is a value, not an error).
 #pragma once
 
+#include <optional>
+
 #include "uavtb/core/status.h"
 #include "uavtb/perception/messages.h"
 #include "uavtb/render/camera_model.h"
@@ -70,6 +72,11 @@ class LeaderTracker {
   LeaderEstimate Update(const Detections& detections, const render::CameraModel& camera,
                         const VehicleState& ego, Tick stamp);
   void Reset();
+  // True while a track exists (tracked or coasting).
+  bool tracking() const { return initialised_; }
+  // The track's position predicted to `stamp` (constant velocity), or
+  // nullopt without a track.
+  std::optional<Vec3> PredictedPosition(Tick stamp) const;
 
  private:
   struct Measurement;

@@ -85,6 +85,31 @@ inline constexpr Field<ColorBlobOptions> kDetectorFields[] = {
     {"edge_level", &ColorBlobOptions::edge_level, Exclusive(0, 1)},
 };
 
+// The noise-aware front end of both leader pipelines (segment/noise.h).
+using perception::NoiseAdaptOptions;
+inline constexpr Field<NoiseAdaptOptions> kAdaptFields[] = {
+    {"enabled", &NoiseAdaptOptions::enabled},
+    {"noise_floor", &NoiseAdaptOptions::noise_floor, kNonNegative},
+    {"blur_ratio", &NoiseAdaptOptions::blur_ratio, kPositive},
+    {"max_blur_px", &NoiseAdaptOptions::max_blur_px, Closed(0.8, 10)},
+    {"threshold_k", &NoiseAdaptOptions::threshold_k, kNonNegative},
+};
+
+using perception::FigureGroundOptions;
+inline constexpr Field<FigureGroundOptions> kFigureGroundFields[] = {
+    {"threshold_min", &FigureGroundOptions::threshold_min, kNonNegative},
+    {"window_widths_x", &FigureGroundOptions::window_widths_x, kPositive},
+    {"window_widths_y", &FigureGroundOptions::window_widths_y, kPositive},
+    {"window_min_px", &FigureGroundOptions::window_min_px, AtLeast(8)},
+    {"background_widths", &FigureGroundOptions::background_widths, kPositive},
+    {"min_area_fraction", &FigureGroundOptions::min_area_fraction, kNonNegative},
+    {"max_area_fraction", &FigureGroundOptions::max_area_fraction, kPositive},
+    {"colour_margin", &FigureGroundOptions::colour_margin, kNonNegative},
+    {"colour_k", &FigureGroundOptions::colour_k, kNonNegative},
+    {"colour_min", &FigureGroundOptions::colour_min, kNonNegative},
+    {"edge_level", &FigureGroundOptions::edge_level, Exclusive(0, 1)},
+};
+
 using perception::LeaderTrackerOptions;
 inline constexpr Field<LeaderTrackerOptions> kTrackerFields[] = {
     {"leader_span_m", &LeaderTrackerOptions::leader_span_m, kPositive},
