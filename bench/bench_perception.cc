@@ -1,13 +1,18 @@
 // Per-frame cost of the colour-blob pipeline (detector + leader tracker) on a
 // synthetic 640 x 480 frame: sky gradient, checker ground, grey/white/brown
 // structures and a leader ~12 px wide (20 m away), and on an all-black frame
-// (camera blackout). Run with
+// (camera blackout); the same scene under Gaussian noise of sigma 36
+// (variance 0.02: the figure-ground path, segment/noise.h and
+// detect/figure_ground.h), and the noise estimator alone. Run with
 //   bench_perception --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgproc.hpp>
 
+#include <random>
+
 #include "uavtb/perception/pipeline/pipeline.h"
+#include "uavtb/perception/segment/noise.h"
 
 namespace {
 
@@ -52,10 +57,23 @@ render::Frame MakeFrame(cv::Mat image) {
   return f;
 }
 
+cv::Mat WithNoise(cv::Mat img, double sigma) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> n(0.0, sigma);
+  for (int r = 0; r < img.rows; ++r) {
+    uchar* p = img.ptr<uchar>(r);
+    for (int c = 0; c < img.cols * 3; ++c) p[c] = cv::saturate_cast<uchar>(p[c] + n(rng));
+  }
+  return img;
+}
+
+// `frame` after one clean frame of the scene (the track whose prediction is
+// the figure-ground detector's prior).
 void RunPipeline(benchmark::State& state, render::Frame frame, bool expect_detection) {
   auto pipeline = perception::CreateColorBlobPipeline({});
   VehicleState ego;
   ego.p_world = Vec3(0, 0, 30);
+  pipeline->ProcessFrame(MakeFrame(SyntheticScene()), ego);
   for (auto _ : state) {
     frame.stamp += 66'000;
     const perception::LeaderEstimate est = pipeline->ProcessFrame(frame, ego);
@@ -73,8 +91,19 @@ void BM_ColorBlobPipeline_BlackFrame(benchmark::State& state) {
   RunPipeline(state, MakeFrame(cv::Mat::zeros(kHeight, kWidth, CV_8UC3)), false);
 }
 
+void BM_ColorBlobPipeline_Noisy(benchmark::State& state) {
+  RunPipeline(state, MakeFrame(WithNoise(SyntheticScene(), 36.0)), true);
+}
+// The estimator as the pipelines call it (every fourth row).
+void BM_NoiseEstimate(benchmark::State& state) {
+  const cv::Mat img = WithNoise(SyntheticScene(), 36.0);
+  for (auto _ : state) benchmark::DoNotOptimize(perception::EstimateNoiseSigma(img, 4));
+}
+
 BENCHMARK(BM_ColorBlobPipeline_Scene)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ColorBlobPipeline_BlackFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ColorBlobPipeline_Noisy)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NoiseEstimate)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,0 +1,19 @@
+# Where the leader pipelines break under Gaussian noise: both pipelines, 40 s of each
+# one's scenario, seeds 1-3, the defect alone on the follower's nose camera
+# (docs/sweep.md). Run: build/bin/uavtb sweep examples/sweeps/leader_gaussian.yaml -j 2
+name: leader_gaussian
+tags: [slow, robustness]
+scenario: ../../scenarios/leader_moments.yaml
+seeds: [1, 2, 3]
+set: {duration: 40}
+variants:
+  - {name: leader_moments}
+  - {name: color_blob, scenario: ../../scenarios/leader_follower.yaml}
+metrics:
+  - {metric: formation_error_rms, max: 1.5}
+  - {metric: longest_lost_s, max: 1.0}
+  - {metric: range_error_rms}
+axes:
+  - key: cameras[follower/nose].injectors[+gaussian_noise].variance
+    label: Gaussian noise variance
+    levels: [none, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2]

@@ -1,0 +1,19 @@
+# Where the leader pipelines break under horizontal motion blur: both pipelines, 40 s of each
+# one's scenario, seeds 1-3, the defect alone on the follower's nose camera
+# (docs/sweep.md). Run: build/bin/uavtb sweep examples/sweeps/leader_motion_blur.yaml -j 2
+name: leader_motion_blur
+tags: [slow, robustness]
+scenario: ../../scenarios/leader_moments.yaml
+seeds: [1, 2, 3]
+set: {duration: 40}
+variants:
+  - {name: leader_moments}
+  - {name: color_blob, scenario: ../../scenarios/leader_follower.yaml}
+metrics:
+  - {metric: formation_error_rms, max: 1.5}
+  - {metric: longest_lost_s, max: 1.0}
+  - {metric: range_error_rms}
+axes:
+  - key: cameras[follower/nose].injectors[+motion_blur].length
+    label: motion blur length, px
+    levels: [none, 3, 5, 7, 9, 11, 15]
