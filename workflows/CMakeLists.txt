@@ -3,6 +3,7 @@
 # the one process pool they share.
 add_library(uavtb_workflows
   src/common/json_file.cc
+  src/common/markup.cc
   src/common/process_pool.cc
   src/common/run_child.cc
   src/datagen/datagen.cc

@@ -5,6 +5,7 @@
 
 #include "uavtb/perception/pipeline/pipeline.h"
 #include "uavtb/perception/segment/noise.h"
+#include "uavtb/perception/track/camera_pose.h"
 
 namespace uavtb::perception {
 namespace {
@@ -61,10 +62,7 @@ class ColorBlobPipeline final : public LeaderPipeline {
     if (!p_world) p_world = expected;
     if (!p_world) return std::nullopt;
     const render::CameraModel& cam = frame.camera_model;
-    const Mat3 R_world_body = nav.q_world_body.normalized().toRotationMatrix();
-    const Mat3 R_world_cam = R_world_body * cam.R_body_cam();
-    const Vec3 p_world_cam = nav.p_world + R_world_body * cam.p_body_cam();
-    const Vec3 p_cam = R_world_cam.transpose() * (*p_world - p_world_cam);
+    const Vec3 p_cam = CameraPoseOf(cam, nav).ToCamera(*p_world);
     if (p_cam.z() <= 1.0) return std::nullopt;
     const std::optional<Vec2> uv = cam.Project(p_cam);
     if (!uv) return std::nullopt;

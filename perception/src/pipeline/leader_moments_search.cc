@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "uavtb/perception/pipeline/leader_moments_internal.h"
+#include "uavtb/perception/track/camera_pose.h"
 
 namespace uavtb::perception::internal {
 
@@ -126,10 +127,7 @@ std::vector<cv::Rect> MomentsPipeline::MotionBoxes(const cv::Mat& mask, cv::Poin
 std::optional<Vec3> MomentsPipeline::ExpectedInCamera(const render::CameraModel& camera,
                                                       const VehicleState& ego) const {
   if (!expected_) return std::nullopt;
-  const Mat3 R_world_body = ego.q_world_body.normalized().toRotationMatrix();
-  const Mat3 R_world_cam = R_world_body * camera.R_body_cam();
-  const Vec3 p_world_cam = ego.p_world + R_world_body * camera.p_body_cam();
-  const Vec3 p_cam = R_world_cam.transpose() * (*expected_ - p_world_cam);
+  const Vec3 p_cam = CameraPoseOf(camera, ego).ToCamera(*expected_);
   if (p_cam.z() < 0.5) return std::nullopt;
   return p_cam;
 }

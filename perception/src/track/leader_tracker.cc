@@ -13,6 +13,7 @@
 #include <string>
 
 #include "uavtb/core/frames.h"
+#include "uavtb/perception/track/camera_pose.h"
 
 namespace uavtb::perception {
 
@@ -29,18 +30,6 @@ struct LeaderTracker::Measurement {
 };
 
 namespace {
-
-// Pose of the camera in the world at exposure: the ego pose composed with the
-// mount (p_world = p_ego + R_world_body * (p_body_cam + R_body_cam * p_cam)).
-struct CameraPose {
-  Mat3 R_world_cam;
-  Vec3 p_world_cam;
-};
-
-CameraPose CameraPoseOf(const render::CameraModel& camera, const VehicleState& ego) {
-  const Mat3 R_world_body = ego.q_world_body.normalized().toRotationMatrix();
-  return {R_world_body * camera.R_body_cam(), ego.p_world + R_world_body * camera.p_body_cam()};
-}
 
 // The blob reaches the first or last pixel row/column (box edges are
 // continuous: the first column spans [-0.5, 0.5]).

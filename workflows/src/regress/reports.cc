@@ -4,39 +4,13 @@
 #include <sstream>
 
 #include "regress/regress_internal.h"
+#include "uavtb/workflows/markup.h"
 
 namespace uavtb::workflows::regress_internal {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Xml(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 forbids most control characters.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
-}
 
 std::string Bound(const RegressCheck& c) {
   std::string b;
@@ -70,18 +44,18 @@ std::string JunitXml(const RegressResult& r, double wall_s) {
   x << "  <testsuite name=\"scenarios\" tests=\"" << r.runs.size() << "\" failures=\"" << failures
     << "\" errors=\"" << errors << "\" skipped=\"0\" time=\"" << FormatNumber(wall_s) << "\">\n";
   for (const auto& run : r.runs) {
-    x << "    <testcase classname=\"" << Xml(run.scenario) << "\" name=\"seed" << run.seed
-      << "\" file=\"" << Xml(run.file.string()) << "\" time=\"" << FormatNumber(run.wall_s)
+    x << "    <testcase classname=\"" << EscapeMarkup(run.scenario) << "\" name=\"seed" << run.seed
+      << "\" file=\"" << EscapeMarkup(run.file.string()) << "\" time=\"" << FormatNumber(run.wall_s)
       << "\">\n";
     if (!run.error.empty()) {
-      x << "      <error message=\"" << Xml(run.error) << "\" type=\"run\"/>\n";
+      x << "      <error message=\"" << EscapeMarkup(run.error) << "\" type=\"run\"/>\n";
     }
     for (const auto& c : run.checks) {
       if (c.pass) continue;
-      x << "      <failure message=\"" << Xml(CheckText(c)) << "\" type=\"" << c.kind << "\">"
-        << Xml(CheckText(c)) << "</failure>\n";
+      x << "      <failure message=\"" << EscapeMarkup(CheckText(c)) << "\" type=\"" << c.kind << "\">"
+        << EscapeMarkup(CheckText(c)) << "</failure>\n";
     }
-    x << "      <system-out>" << Xml((run.dir / "run.log").string()) << "</system-out>\n";
+    x << "      <system-out>" << EscapeMarkup((run.dir / "run.log").string()) << "</system-out>\n";
     x << "    </testcase>\n";
   }
   x << "  </testsuite>\n</testsuites>\n";
@@ -136,28 +110,28 @@ std::string Html(const RegressResult& r, const fs::path& out_dir) {
        "<th>result</th><th>checks</th><th>plots</th><th>video</th></tr>\n";
   for (const auto& run : r.runs) {
     const fs::path rel = fs::relative(run.dir, out_dir);
-    h << "<tr><td>" << Xml(run.scenario) << "<br><small>" << Xml(run.file.filename().string())
+    h << "<tr><td>" << EscapeMarkup(run.scenario) << "<br><small>" << EscapeMarkup(run.file.filename().string())
       << "</small></td><td>" << run.seed << "</td><td class=\"" << Verdict(run) << "\">"
       << Verdict(run) << "<br><small>" << FormatNumber(run.wall_s) << " s</small></td><td><ul>";
-    if (!run.error.empty()) h << "<li>" << Xml(run.error) << "</li>";
+    if (!run.error.empty()) h << "<li>" << EscapeMarkup(run.error) << "</li>";
     for (const auto& c : run.checks) {
-      h << "<li class=\"" << (c.pass ? "PASS" : "FAIL") << "\">" << Xml(CheckText(c)) << "</li>";
+      h << "<li class=\"" << (c.pass ? "PASS" : "FAIL") << "\">" << EscapeMarkup(CheckText(c)) << "</li>";
     }
-    h << "</ul><a href=\"" << Xml((rel / "report.json").string())
-      << "\">report.json</a> · <a href=\"" << Xml((rel / "run.log").string())
+    h << "</ul><a href=\"" << EscapeMarkup((rel / "report.json").string())
+      << "\">report.json</a> · <a href=\"" << EscapeMarkup((rel / "run.log").string())
       << "\">log</a></td><td>";
     for (const char* plot : {"trajectories.png", "formation_error.png", "range.png"}) {
       std::error_code ec;
       if (fs::exists(run.dir / plot, ec)) {
-        h << "<img src=\"" << Xml((rel / plot).string()) << "\" alt=\"" << plot << "\">";
+        h << "<img src=\"" << EscapeMarkup((rel / plot).string()) << "\" alt=\"" << plot << "\">";
       }
     }
     h << "</td><td>";
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(run.dir, ec)) {
       if (e.path().extension() == ".avi") {
-        h << "<a href=\"" << Xml((rel / e.path().filename()).string()) << "\">"
-          << Xml(e.path().filename().string()) << "</a><br>";
+        h << "<a href=\"" << EscapeMarkup((rel / e.path().filename()).string()) << "\">"
+          << EscapeMarkup(e.path().filename().string()) << "</a><br>";
       }
     }
     h << "</td></tr>\n";

@@ -9,6 +9,7 @@
 #include "sweep/sweep_internal.h"
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/scenarios/output/plot.h"
+#include "uavtb/workflows/markup.h"
 
 namespace uavtb::workflows::sweep_internal {
 namespace {
@@ -31,29 +32,6 @@ std::string CsvField(const std::string& s) {
   std::string q = "\"";
   for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
-}
-
-std::string Html(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // The levels of the axes after the first, and the runs' values along the
@@ -202,15 +180,15 @@ Status WritePlot(const SweepSpec& spec, const SweepResult& r, int m, const fs::p
 std::string HtmlPage(const SweepSpec& spec, const SweepResult& r,
                      const std::vector<std::string>& plots) {
   std::ostringstream h;
-  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>" << Html(spec.name)
+  h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>" << EscapeMarkup(spec.name)
     << "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
        "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}.fail{color:#b00}"
        "</style></head><body>\n<h1>Sweep "
-    << Html(spec.name) << "</h1>\n<p>" << spec.variants.size() << " variant(s), "
+    << EscapeMarkup(spec.name) << "</h1>\n<p>" << spec.variants.size() << " variant(s), "
     << SweepGrid(spec).size() << " point(s), seeds";
   for (const auto s : spec.seeds) h << " " << s;
   h << "; " << r.runs.size() << " runs.</p>\n<h2>Breakdown points</h2>\n<p>The first level of "
-    << Html(spec.axes[0].label)
+    << EscapeMarkup(spec.axes[0].label)
     << " at which the bound fails for the majority of the seeds.</p>\n<table><tr><th>variant</th>"
        "<th>metric</th><th>bound</th><th>breaks at</th><th>seeds failing</th></tr>\n";
   for (const SweepBreakdown& b : r.breakdowns) {
@@ -218,24 +196,24 @@ std::string HtmlPage(const SweepSpec& spec, const SweepResult& r,
     for (const SweepMetric& m : spec.metrics) {
       if (m.metric == b.metric) bound = Bound(m);
     }
-    h << "<tr><td>" << Html(LineName(spec, {b.variant, b.others})) << "</td><td>" << Html(b.metric)
-      << "</td><td>" << Html(b.metric == "all" ? "every bound" : bound) << "</td><td"
-      << (b.level ? " class=\"fail\">" + Html(spec.axes[0].levels[*b.level])
-                  : ">holds (" + Html(spec.axes[0].levels.back()) + ")")
+    h << "<tr><td>" << EscapeMarkup(LineName(spec, {b.variant, b.others})) << "</td><td>" << EscapeMarkup(b.metric)
+      << "</td><td>" << EscapeMarkup(b.metric == "all" ? "every bound" : bound) << "</td><td"
+      << (b.level ? " class=\"fail\">" + EscapeMarkup(spec.axes[0].levels[*b.level])
+                  : ">holds (" + EscapeMarkup(spec.axes[0].levels.back()) + ")")
       << "</td><td>" << b.failing << " / " << b.seeds << "</td></tr>\n";
   }
   h << "</table>\n";
-  for (const std::string& p : plots) h << "<p><img src=\"" << Html(p) << "\"></p>\n";
+  for (const std::string& p : plots) h << "<p><img src=\"" << EscapeMarkup(p) << "\"></p>\n";
   h << "<h2>Runs</h2>\n<p>The same as <a href=\"sweep.csv\">sweep.csv</a>.</p>\n<table><tr>"
        "<th>variant</th>";
-  for (const SweepAxis& a : spec.axes) h << "<th>" << Html(a.label) << "</th>";
+  for (const SweepAxis& a : spec.axes) h << "<th>" << EscapeMarkup(a.label) << "</th>";
   h << "<th>seed</th>";
-  for (const SweepMetric& m : spec.metrics) h << "<th>" << Html(m.metric) << "</th>";
+  for (const SweepMetric& m : spec.metrics) h << "<th>" << EscapeMarkup(m.metric) << "</th>";
   h << "</tr>\n";
   for (const SweepRun& run : r.runs) {
-    h << "<tr><td>" << Html(spec.variants[run.variant].name) << "</td>";
+    h << "<tr><td>" << EscapeMarkup(spec.variants[run.variant].name) << "</td>";
     for (size_t i = 0; i < spec.axes.size(); ++i) {
-      h << "<td>" << Html(spec.axes[i].levels[run.point[i]]) << "</td>";
+      h << "<td>" << EscapeMarkup(spec.axes[i].levels[run.point[i]]) << "</td>";
     }
     h << "<td>" << run.seed << "</td>";
     for (size_t m = 0; m < run.values.size(); ++m) {
