@@ -97,7 +97,7 @@ void BM_ColorBlobPipeline_Noisy(benchmark::State& state) {
 // The estimator as the pipelines call it (every fourth row).
 void BM_NoiseEstimate(benchmark::State& state) {
   const cv::Mat img = WithNoise(SyntheticScene(), 36.0);
-  for (auto _ : state) benchmark::DoNotOptimize(perception::EstimateNoiseSigma(img, 4));
+  for (auto _ : state) benchmark::DoNotOptimize(perception::EstimateNoiseSigma(img, perception::kFrontEndNoiseRowStep));
 }
 
 BENCHMARK(BM_ColorBlobPipeline_Scene)->Unit(benchmark::kMillisecond);

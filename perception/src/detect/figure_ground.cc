@@ -83,8 +83,7 @@ Status FigureGroundOptions::Validate() const {
                                     {"min_area_fraction", min_area_fraction},
                                     {"max_area_fraction", max_area_fraction},
                                     {"colour_margin", colour_margin},
-                                    {"colour_k", colour_k},
-                                    {"colour_min", colour_min}}) {
+                                    {"colour_k", colour_k}}) {
     if (!(value >= 0) || !std::isfinite(value)) {
       return Status::Error(std::string("figure_ground: ") + name + " must be >= 0, got " +
                            FormatNumber(value));
@@ -168,7 +167,6 @@ Detections FigureGroundDetector::Detect(const render::Frame& frame, const Detect
     const double orange_noise = 2.0 * std::sqrt(2.0) * residual / std::sqrt(static_cast<double>(area));
     const double excess = mean_orange - background_orange;
     if (excess < std::max(opt_.colour_margin, opt_.colour_k * orange_noise)) continue;
-    if (mean_orange < opt_.colour_min) continue;
     Detection d;
     const auto [left, right] = LevelExtent(diff, box, opt_.edge_level);
     d.box = cv::Rect2d(window_.x + left, window_.y + box.y - 0.5, right - left, box.height);

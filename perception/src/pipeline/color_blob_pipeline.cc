@@ -23,7 +23,7 @@ class ColorBlobPipeline final : public LeaderPipeline {
     // predicts, coasts and eventually declares the leader lost.
     const render::Frame& frame = *input.frames.front();
     const bool colour = frame.valid && frame.image.type() == CV_8UC3;
-    const double sigma = colour ? noise_.Update(EstimateNoiseSigma(frame.image, 4)) : noise_.level();
+    const double sigma = colour ? noise_.Update(EstimateNoiseSigma(frame.image, kFrontEndNoiseRowStep)) : noise_.level();
     const bool noisy = opt_.adapt.SmoothingPx(sigma) > 0;
     const std::optional<DetectionPrior> prior =
         opt_.adapt.enabled ? Prior(frame, input.navigation, input.expected_target_world) : std::nullopt;

@@ -136,15 +136,13 @@ LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
 // threshold_k deviations of the noise left (never below the paper's T).
 cv::Mat MomentsPipeline::AdaptToNoise(const cv::Mat& grey) {
   if (!opt_.adapt.enabled) return grey;
-  constexpr int kRowStep = 4;  // a quarter of the rows: 0.1 ms at 640 x 480, within 2 %
-  noise_sigma_ = noise_.Update(EstimateNoiseSigma(grey, kRowStep));
+  const double sigma = noise_.Update(EstimateNoiseSigma(grey, kFrontEndNoiseRowStep));
   blob_opt_.threshold = opt_.threshold;
-  if (!(opt_.adapt.SmoothingPx(noise_sigma_) > 0)) return grey;
+  if (!(opt_.adapt.SmoothingPx(sigma) > 0)) return grey;
   double ratio = 1.0;
-  cv::Mat smoothed = kernels_->Prefilter(grey, noise_sigma_, opt_.adapt, &ratio);
+  cv::Mat smoothed = kernels_->Prefilter(grey, sigma, opt_.adapt, &ratio);
   blob_opt_.threshold = std::max(
-      opt_.threshold,
-      static_cast<int>(std::ceil(opt_.adapt.threshold_k * ratio * noise_sigma_)));
+      opt_.threshold, static_cast<int>(std::ceil(opt_.adapt.threshold_k * ratio * sigma)));
   blob_opt_.threshold = std::min(blob_opt_.threshold, 254);
   return smoothed;
 }

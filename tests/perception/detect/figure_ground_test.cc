@@ -82,8 +82,9 @@ INSTANTIATE_TEST_SUITE_P(Sky, FigureGroundTest,
                                            Case{{420.7, 180.0}, 10.0, 0.0},
                                            Case{{420.7, 180.0}, 14.0, 36.0}));
 
-// Noise alone, or a dark silhouette that is not the livery's orange, is no
-// leader.
+// Noise alone, or a silhouette less orange than its window (bluer than the
+// sky), is no leader. (A dark grey one in front of blue sky is more orange
+// than the sky, and passes: the test is relative, docs/pipelines.md.)
 TEST(FigureGroundDetectorTest, NoDetectionWithoutTheOrangeTarget) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     cv::Mat img = Scene();
@@ -94,7 +95,7 @@ TEST(FigureGroundDetectorTest, NoDetectionWithoutTheOrangeTarget) {
         << "seed " << seed;
   }
   cv::Mat img = Scene();
-  testing::PaintQuadFromBehind(img, {300, 160}, 14, cv::Vec3b(40, 40, 40));
+  testing::PaintQuadFromBehind(img, {300, 160}, 14, cv::Vec3b(120, 60, 30));
   FigureGroundDetector detector({}, {});
   EXPECT_TRUE(detector.Detect(MakeFrame(img), {{300, 160}, 14}, 0.0).empty());
 }

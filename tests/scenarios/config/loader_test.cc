@@ -165,7 +165,7 @@ TEST(OptionTablesTest, CoverEveryOptionsField) {
   EXPECT_EQ(sizeof(sim::WindOptions), sizeof(Vec3) + 3 * sizeof(double)) << "WindOptions" << kHint;
   EXPECT_EQ(sizeof(perception::NoiseAdaptOptions), 5 * sizeof(double))  // bool + padding, 4 doubles
       << "NoiseAdaptOptions" << kHint;
-  EXPECT_EQ(sizeof(perception::FigureGroundOptions), 11 * sizeof(double))  // 10 doubles, int + padding
+  EXPECT_EQ(sizeof(perception::FigureGroundOptions), 10 * sizeof(double))  // 9 doubles, int + padding
       << "FigureGroundOptions" << kHint;
   // Injector options (option_fields.h and docs/injectors.md).
   EXPECT_EQ(sizeof(render::GaussianNoiseOptions), 2 * sizeof(double));

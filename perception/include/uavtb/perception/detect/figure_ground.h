@@ -17,8 +17,7 @@
 // expected area (the expected width times a third of it) and clear of the
 // window's edge; each must be more orange than the window: the mean of
 // o = min(R - G, 2 (G - B)) over its pixels above the window's median o by
-// colour_margin and by colour_k deviations of that mean's noise, and at
-// least colour_min itself (the
+// colour_margin and by colour_k deviations of that mean's noise (the
 // orange of the livery: o of 50 to 80; sky, fields, roads and walls below
 // 15). The width is the blob's extent at edge_level of its peak contrast,
 // not the threshold's. Detections come nearest the expected point first.
@@ -40,9 +39,6 @@ struct FigureGroundOptions {
   double min_area_fraction = 0.15, max_area_fraction = 6.0;
   double colour_margin = 12;
   double colour_k = 4.0;
-  // ... and at least this much orange itself (a dark or grey silhouette
-  // against blue sky, whose o is below 0, is more orange than the sky).
-  double colour_min = 15;
   // The width: the blob's extent at this fraction of its peak contrast
   // above its floor (figure_ground.cc, LevelExtent, says why 0.15).
   double edge_level = 0.15;

@@ -150,7 +150,6 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   std::unique_ptr<BackgroundSubtractor> subtractor_;
   std::unique_ptr<MeanShiftTracker> mean_shift_;
   NoiseTracker noise_;
-  double noise_sigma_ = 0;
   LeaderTracker tracker_;
   std::optional<Vec3> expected_;
   bool tracking_ = false;

@@ -106,7 +106,6 @@ inline constexpr Field<FigureGroundOptions> kFigureGroundFields[] = {
     {"max_area_fraction", &FigureGroundOptions::max_area_fraction, kPositive},
     {"colour_margin", &FigureGroundOptions::colour_margin, kNonNegative},
     {"colour_k", &FigureGroundOptions::colour_k, kNonNegative},
-    {"colour_min", &FigureGroundOptions::colour_min, kNonNegative},
     {"edge_level", &FigureGroundOptions::edge_level, Exclusive(0, 1)},
 };
 
