@@ -3,6 +3,7 @@
 // `uavtb tune-worker`).
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -70,10 +71,20 @@ TEST_F(CliTuneTest, GridFindsTheBestPointAndWritesItsOutputs) {
   // best.yaml is a valid scenario carrying the best gains.
   const CliResult v = RunCli("validate " + (out / "best.yaml").string());
   EXPECT_EQ(v.exit_code, 0) << v.output;
+  // The gains read back exactly, and are written as the shortest text that does (0.3, not
+  // 0.29999999999999999), so a user reading best.yaml sees the grid's numbers.
   const std::string best = ReadText(out / "best.yaml");
-  EXPECT_NE(best.find("kp: " + uavtb::testing::Trim(j["best"]["gains"]["kp"].dump())),
-            std::string::npos)
-      << best;
+  const YAML::Node parsed = YAML::Load(best);
+  for (const char* gain : {"kp", "kff"}) {
+    const double want = j["best"]["gains"][gain].get<double>();
+    EXPECT_EQ(parsed["controllers"][0]["gains"][gain].as<double>(), want) << best;
+    const std::string key = std::string(gain) + ": ";
+    const size_t at = best.find(key);
+    ASSERT_NE(at, std::string::npos) << best;
+    const size_t from = at + key.size();
+    const std::string token = best.substr(from, best.find_first_of(",}\n", from) - from);
+    EXPECT_LE(token.size(), j["best"]["gains"][gain].dump().size()) << token << "\n" << best;
+  }
   EXPECT_TRUE(fs::exists(out / "cost.png"));
   EXPECT_TRUE(fs::exists(out / "landscape.png"));
 }

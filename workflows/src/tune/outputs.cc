@@ -2,6 +2,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -21,11 +22,15 @@ std::string BestScenarioYaml(const TuneSpec& spec, const std::vector<double>& ga
   YAML::Node root = YAML::LoadFile(spec.scenario_file.string());
   for (YAML::Node c : root["controllers"]) {
     for (size_t i = 0; i < spec.gains.size(); ++i) {
-      c[FindGain(spec.gains[i].name)->block][spec.gains[i].name] = gains[i];
+      // yaml-cpp turns a double into 17 significant digits when it is assigned (0.3 becomes
+      // 0.29999999999999999), before any emitter precision applies; write the shortest text that
+      // reads back to the same double instead.
+      char text[32];
+      const auto end = std::to_chars(text, text + sizeof text, gains[i]).ptr;
+      c[FindGain(spec.gains[i].name)->block][spec.gains[i].name] = std::string(text, end);
     }
   }
   YAML::Emitter out;
-  out.SetDoublePrecision(10);
   out << root;
   return "# " + spec.scenario.name + " with the gains found by `uavtb tune " +
          spec.source.filename().string() + "`\n" + out.c_str() + "\n";
