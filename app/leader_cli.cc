@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -54,6 +55,11 @@ LeaderCli::LeaderCli(CLI::App& app) {
   eval_->add_flag("--no-features", no_features_, "skip the SIFT and ASIFT columns of Table 2");
   eval_->add_flag("--dm642", eval_options_.dm642,
                   "a pose row ZM (DM642): the Zernike look-up on the DM642 fixed-point kernels");
+  eval_
+      ->add_option("--range-prior", eval_options_.range_prior,
+                   "the fused pose's range prior, in reference ranges (default 1: the "
+                   "database's range; 1.05: a prior 5 % too far)")
+      ->check(CLI::Range(0.1, 10.0));
   eval_->add_flag("-q,--quiet", quiet_, "no progress bar");
 }
 
@@ -94,11 +100,13 @@ int LeaderCli::Evaluate(bool quiet) const {
   const auto& tests = workflows::LeaderTestNames();
   auto print = [&](const char* title, const std::vector<workflows::LeaderAccuracyRow>& rows) {
     if (rows.empty()) return;
-    std::printf("%s (accuracy %%)\n  %-11s", title, "");
+    int width = 11;
+    for (const auto& row : rows) width = std::max(width, static_cast<int>(row.method.size()));
+    std::printf("%s (accuracy %%)\n  %-*s", title, width, "");
     for (const auto& t : tests) std::printf(" %9s", t.c_str());
     std::printf(" %9s\n", "s 0.7-1.2");
     for (const auto& row : rows) {
-      std::printf("  %-11s", row.method.c_str());
+      std::printf("  %-*s", width, row.method.c_str());
       for (double p : row.percent) std::printf(" %9.1f", p);
       std::printf("\n");
     }

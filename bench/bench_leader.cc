@@ -1,5 +1,6 @@
-// Per-frame cost of the leader identification, pose look-up and mean shift
-// tracking building blocks on 640 x 480 input: a foreground mask holding one
+// Per-frame cost of the leader identification, pose look-up (moments and the
+// visible-part match) and mean shift tracking building blocks on 640 x 480
+// input: a foreground mask holding one
 // ~100 x 60 px fixed-wing silhouette (as bench_moments), and a colour frame
 // with an orange ~40 px blob on grey noise. Reported as the median of 5
 // repetitions, in ms.
@@ -11,6 +12,7 @@
 #include "uavtb/core/rng.h"
 #include "uavtb/perception/identify/moment_identifier.h"
 #include "uavtb/perception/pose/pose_table.h"
+#include "uavtb/perception/pose/silhouette_match.h"
 #include "uavtb/perception/track/mean_shift_tracker.h"
 
 namespace {
@@ -114,6 +116,37 @@ void BM_MeanShiftStep(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize((*tracker)->Update(frames[k++ % 2]));
 }
 
+// The visible-part pose match (silhouette_match.h) on eval-leader's scale:
+// state.range(0) views (343: Database-2, 1331: Database-1) of a ~350 px
+// silhouette on 800 x 600 masks (the bench silhouette, scaled 3.5 and
+// turned in equal steps), queried with one view's left 30 % cut away.
+cv::Mat LargeView(double angle_deg) {
+  const cv::Mat small = LeaderMask();
+  cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(317, 243), angle_deg, 3.5);
+  m.at<double>(0, 2) += 400 - 317;
+  m.at<double>(1, 2) += 300 - 243;
+  cv::Mat out;
+  cv::warpAffine(small, out, m, cv::Size(800, 600));
+  cv::threshold(out, out, 127, 255, cv::THRESH_BINARY);
+  return out;
+}
+
+void BM_SilhouetteMatch(benchmark::State& state) {
+  auto matcher = perception::SilhouetteMatcher::Create({});
+  if (!matcher.ok()) {
+    state.SkipWithError(matcher.status().message().c_str());
+    return;
+  }
+  const int views = static_cast<int>(state.range(0));
+  for (int k = 0; k < views; ++k) {
+    (*matcher)->Add(0, {}, LargeView(360.0 * k / views));
+  }
+  cv::Mat query = LargeView(360.0 * 7 / views);
+  const cv::Rect box = cv::boundingRect(query);
+  query(cv::Rect(box.x, box.y, box.width * 3 / 10, box.height)).setTo(0);
+  for (auto _ : state) benchmark::DoNotOptimize((*matcher)->Match(query, 0, 1.0));
+}
+
 void Configure(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 }
@@ -122,6 +155,7 @@ BENCHMARK(BM_MomentIdentify)->ArgName("kind")->Arg(0)->Arg(1)->Arg(2)->Apply(Con
 BENCHMARK(BM_PoseLookupDatabase1)->Apply(Configure);
 BENCHMARK(BM_ZernikeSignature)->Apply(Configure);
 BENCHMARK(BM_MeanShiftStep)->ArgName("channels")->Arg(3)->Arg(1)->Apply(Configure);
+BENCHMARK(BM_SilhouetteMatch)->ArgName("views")->Arg(343)->Arg(1331)->Apply(Configure);
 
 }  // namespace
 

@@ -7,6 +7,7 @@ add_library(uavtb_perception
   src/detect/figure_ground.cc
   src/detect/subpixel_extent.cc
   src/identify/feature_identifier.cc
+  src/identify/fused_identification.cc
   src/identify/moment_identifier.cc
   src/identify/moment_signature.cc
   src/metrics/assignment.cc
@@ -23,6 +24,7 @@ add_library(uavtb_perception
   src/pipeline/leader_moments_segment.cc
   src/pose/pose_table.cc
   src/pose/pose_table_file.cc
+  src/pose/silhouette_match.cc
   src/segment/foreground.cc
   src/segment/noise.cc
   src/stabilize/stabilizer.cc

@@ -18,11 +18,13 @@ uavtb_add_test(stabilize_test SOURCES stabilize/stabilize_test.cc bgsub/bgsub_te
 uavtb_add_test(mot_metrics_test SOURCES metrics/mot_metrics_test.cc LIBS uavtb_perception LABELS unit)
 # COCO detection metrics (uavtb eval --format coco).
 uavtb_add_test(coco_eval_test SOURCES metrics/coco_eval_test.cc LIBS uavtb_perception LABELS unit)
-# Leader identification (moment vectors, SIFT/ASIFT), mean shift tracking and
-# the pose look-up table, on synthetic silhouettes and textures.
+# Leader identification (moment vectors, SIFT/ASIFT, their fusion), mean
+# shift tracking, the pose look-up table and the visible-part match, on
+# synthetic silhouettes and textures.
 uavtb_add_test(leader_test
   SOURCES identify/moment_identifier_test.cc identify/feature_identifier_test.cc
-          track/mean_shift_tracker_test.cc pose/pose_table_test.cc
+          identify/fused_identification_test.cc
+          track/mean_shift_tracker_test.cc pose/pose_table_test.cc pose/silhouette_match_test.cc
   LIBS uavtb_perception uavtb_test_support opencv_imgproc
   LABELS unit)
 # The leader_moments pipeline (stabilise, background subtraction, blob,

@@ -74,6 +74,13 @@ class LoweRatioIdentifier final : public FeatureIdentifier {
         result.matches = kept;
       }
     }
+    if (result.found()) {
+      for (size_t i = 0; i < entries_.size(); ++i) {
+        if (entries_[i].object_index != result.object_index) {
+          result.other_matches = std::max(result.other_matches, result.matches_per_entry[i]);
+        }
+      }
+    }
     return result;
   }
 

@@ -2,6 +2,7 @@
 // thousand entries of 7..36 values, which a scan covers in microseconds.
 #include "uavtb/perception/identify/moment_identifier.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -36,6 +37,27 @@ class LinearMomentIdentifier final : public MomentIdentifier {
         best = {entries_[i].object_index, entries_[i].view, i, d};
       }
     }
+    return best;
+  }
+
+  std::vector<MomentMatch> Rank(const cv::Mat& mask) const override {
+    std::vector<MomentMatch> best;  // per object, in the order objects first appear
+    if (entries_.empty() || !MaskHasExtent(ComputeMoments(mask))) return best;
+    const std::vector<double> query = signature_.Compute(mask);
+    for (size_t i = 0; i < entries_.size(); ++i) {
+      const double d = SignatureDistance(query, entries_[i].signature);
+      const int object = entries_[i].object_index;
+      auto it = std::find_if(best.begin(), best.end(),
+                             [&](const MomentMatch& m) { return m.object_index == object; });
+      if (it == best.end()) {
+        best.push_back({object, entries_[i].view, i, d});
+      } else if (d < it->distance) {
+        *it = {object, entries_[i].view, i, d};
+      }
+    }
+    std::stable_sort(best.begin(), best.end(), [](const MomentMatch& a, const MomentMatch& b) {
+      return a.distance < b.distance || (a.distance == b.distance && a.entry < b.entry);
+    });
     return best;
   }
 

@@ -52,10 +52,13 @@ void ExpectIdentifies(const FeatureMatch& m, int object) {
   EXPECT_EQ(m.object_index, 10 + object);
   EXPECT_EQ(m.entry, static_cast<size_t>(object));
   ASSERT_EQ(m.matches_per_entry.size(), static_cast<size_t>(kImages));
+  int other = 0;
   for (int k = 0; k < kImages; ++k) {
     if (k == object) continue;
     EXPECT_GT(m.matches, 3 * m.matches_per_entry[k]) << "image " << k;
+    other = std::max(other, m.matches_per_entry[k]);  // every image is its own object
   }
+  EXPECT_EQ(m.other_matches, other);
 }
 
 TEST(FeatureIdentifier, SiftFindsTheImageAfterRotationAndScale) {

@@ -135,6 +135,45 @@ TEST(MomentIdentifier, NearestNeighbourPicksTheShapeUnderNoise) {
   }
 }
 
+// Rank gives one match per object, nearest first; its first is Identify's
+// answer, and each object's match is that object's nearest entry.
+TEST(MomentIdentifier, RankListsEachObjectsNearestEntryNearestFirst) {
+  const auto id = Identifier(MomentKind::kZernike);
+  int object = 0;
+  for (const Shape shape : test::kAllShapes) {
+    for (int view = 0; view < 3; ++view) {
+      ASSERT_TRUE(id->Add(object, view, test::RotateScale(DrawShape(shape, 240, 150), 25.0 * view,
+                                                          1.0 - 0.15 * view))
+                      .ok());
+    }
+    ++object;
+  }
+  const cv::Mat query = test::RotateScale(DrawShape(Shape::kDelta, 240, 150), 40, 0.8);
+  const std::vector<MomentMatch> ranked = id->Rank(query);
+  ASSERT_EQ(ranked.size(), std::size(test::kAllShapes));
+  const MomentMatch first = id->Identify(query);
+  EXPECT_EQ(ranked[0].object_index, first.object_index);
+  EXPECT_EQ(ranked[0].entry, first.entry);
+  EXPECT_EQ(ranked[0].distance, first.distance);
+  const std::vector<double> q = id->signature().Compute(query);
+  std::vector<bool> seen(ranked.size(), false);
+  for (size_t k = 0; k < ranked.size(); ++k) {
+    if (k > 0) {
+      EXPECT_LE(ranked[k - 1].distance, ranked[k].distance);
+    }
+    const int o = ranked[k].object_index;
+    ASSERT_GE(o, 0);
+    EXPECT_FALSE(seen[o]) << "object " << o << " twice";
+    seen[o] = true;
+    double nearest = 1e300;
+    for (const MomentEntry& e : id->entries()) {
+      if (e.object_index == o) nearest = std::min(nearest, SignatureDistance(q, e.signature));
+    }
+    EXPECT_DOUBLE_EQ(ranked[k].distance, nearest) << "object " << o;
+  }
+  EXPECT_TRUE(id->Rank(cv::Mat()).empty());
+}
+
 TEST(MomentIdentifier, NothingToFindAndBadInput) {
   const auto id = Identifier(MomentKind::kZernike);
   const cv::Mat shape = DrawShape(Shape::kDelta, 160, 100);

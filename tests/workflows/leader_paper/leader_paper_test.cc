@@ -246,8 +246,10 @@ TEST_F(LeaderDbTest, EvalWritesTheTablesAndChartsTheSameForAnyJobs) {
   auto r = RunLeaderEval(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->queries, 2 * 6 * 8);
-  ASSERT_EQ(r->identification.size(), 5u);
-  ASSERT_EQ(r->pose.size(), 3u);
+  ASSERT_EQ(r->identification.size(), 6u);  // HM, CRM, ZM, SIFT, ASIFT, ZM + SIFT
+  ASSERT_EQ(r->pose.size(), 4u);            // HM, CRM, ZM, ZM + visible part
+  EXPECT_EQ(r->identification[5].method, "ZM + SIFT");
+  EXPECT_EQ(r->pose[3].method, "ZM + visible part");
   const fs::path out = o.out_dir;
   for (const char* f : {"table2_identification", "table3_pose_db1"}) {
     const cv::Mat chart = cv::imread((out / (std::string(f) + ".png")).string());
@@ -261,7 +263,7 @@ TEST_F(LeaderDbTest, EvalWritesTheTablesAndChartsTheSameForAnyJobs) {
       EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
       ++rows;
     }
-    EXPECT_EQ(rows, f[5] == '2' ? 10 : 9) << f;  // ours + paper per method (+ pose's +-1 step)
+    EXPECT_EQ(rows, 12) << f;  // ours + paper per method (+ pose's +-1 step)
     const std::string md = ReadFile(out / (std::string(f) + ".md"));
     EXPECT_NE(md.find("| method | | scale | Gaussian | Poisson |"), std::string::npos);
   }
@@ -269,6 +271,7 @@ TEST_F(LeaderDbTest, EvalWritesTheTablesAndChartsTheSameForAnyJobs) {
   EXPECT_NE(t2.find("ZM,paper,99,100,100,97,100,57.5,n/a"), std::string::npos);
   EXPECT_NE(t2.find("SIFT,paper,100,100,100,100,100,100,n/a"), std::string::npos);
   EXPECT_NE(t2.find("HM,paper,n/a,n/a,n/a,n/a,n/a,n/a,n/a"), std::string::npos);
+  EXPECT_NE(t2.find("ZM + SIFT,paper,n/a,n/a,n/a,n/a,n/a,n/a,n/a"), std::string::npos);
   // Poisson noise leaves a black background black: every moment method
   // still finds the class and the exact pose.
   for (int m = 0; m < 3; ++m) {
@@ -295,7 +298,7 @@ TEST_F(LeaderDbTest, ZernikePoseOnTheDm642KernelsStaysWithinTwoPointsOfFloat) {
   o.dm642 = true;
   auto r = RunLeaderEval(o);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  ASSERT_EQ(r->pose.size(), 4u);
+  ASSERT_EQ(r->pose.size(), 5u);
   EXPECT_EQ(r->pose[3].method, "ZM (DM642)");
   // Over all 240 queries (each test's share weighted alike).
   double zm = 0, fixed = 0;
@@ -313,8 +316,20 @@ TEST_F(LeaderDbTest, ZernikePoseOnTheDm642KernelsStaysWithinTwoPointsOfFloat) {
   std::getline(queries, header);
   EXPECT_EQ(header,
             "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,ZM_DM642,HM_step,"
-            "CRM_step,ZM_step,ZM_DM642_step,ZM_scale");
+            "CRM_step,ZM_step,ZM_DM642_step,ZM_scale,fused,fused_step,part_iou,part_side,ZM_iou");
   std::printf("ZM %.2f %%, ZM (DM642) %.2f %% (mean over the six tests)\n", zm, fixed);
+  // The fused pose keeps ZM's answer where ZM's entry overlaps the mask best,
+  // so it is never below ZM by more than a query or two, and under occlusion,
+  // where whole-silhouette moments fail, the visible part still finds it.
+  const LeaderAccuracyRow& fused = r->pose[4];
+  EXPECT_EQ(fused.method, "ZM + visible part");
+  for (int t = 0; t < 6; ++t) {
+    std::printf("%s: ZM %.1f %%, fused %.1f %%\n", LeaderTestNames()[t].c_str(),
+                r->pose[2].percent[t], fused.percent[t]);
+    EXPECT_GE(fused.percent[t], r->pose[2].percent[t] - 5.0) << LeaderTestNames()[t];
+  }
+  EXPECT_GE(fused.percent[5], 80.0);
+  EXPECT_GE(fused.percent[5], r->pose[2].percent[5] + 40.0);
 }
 
 TEST_F(LeaderDbTest, BadOptionsAreOneClearError) {
@@ -360,6 +375,12 @@ TEST_F(LeaderDbTest, CommandLineRejectsBadArgumentsWithExitTwo) {
   text = ReadFile(err);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
   EXPECT_EQ(run("eval-leader --data " + (*dir_ / "db").string() + " --db 3"), 2);
+  EXPECT_EQ(run("eval-leader --data " + (*dir_ / "db").string() + " --out " +
+                (*dir_ / "x").string() + " --range-prior 0"),
+            2);
+  text = ReadFile(err);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("--range-prior"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(*dir_ / "x"));
 }
 

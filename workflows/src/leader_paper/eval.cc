@@ -169,6 +169,9 @@ Status LeaderEvalOptions::Validate() const {
     return Status::Error("--asift-images must be -1 (all) or more, got " +
                          std::to_string(asift_images));
   }
+  if (!(range_prior >= 0.1 && range_prior <= 10)) {
+    return Status::Error("--range-prior must be 0.1 to 10, got " + FormatNumber(range_prior));
+  }
   if (jobs < 1 || jobs > 256) {
     return Status::Error("--jobs must be 1 to 256, got " + std::to_string(jobs));
   }

@@ -10,7 +10,9 @@
 
 #include "leader_paper_internal.h"
 #include "uavtb/perception/identify/feature_identifier.h"
+#include "uavtb/perception/identify/fused_identification.h"
 #include "uavtb/perception/identify/moment_identifier.h"
+#include "uavtb/perception/pose/silhouette_match.h"
 #include "uavtb/workflows/leader_paper.h"
 
 namespace uavtb::workflows::leader_eval {
@@ -42,19 +44,33 @@ struct Query {
 
 // The record one query yields, kRecordWidth numbers:
 //   identification  HM, CRM, ZM, SIFT, ASIFT correct (1 / 0; NaN: not run),
-//                   then the classes found by ZM and SIFT (-1: none);
+//                   then the classes found by ZM and SIFT (-1: none), the
+//                   fused method (ZM + SIFT, fused_identification.h) correct
+//                   and its class, and the confidences its rule read: ZM's
+//                   margin, SIFT's margin and SIFT's kept matches;
 //   pose            HM, CRM, ZM, ZM on the DM642 kernels exact (all three
 //                   angles the true grid values; NaN: not run), the same
 //                   four within one grid step in every angle, ZM's scale
-//                   estimate m00(table) / m00(image).
-inline constexpr int kRecordWidth = 9;
+//                   estimate m00(table) / m00(image), the fused pose (ZM or
+//                   the visible-part match, silhouette_match.h) exact and
+//                   within one step, the visible-part match's IoU and cut
+//                   side (CutSide), and the IoU of ZM's entry seen whole.
+inline constexpr int kRecordWidth = 14;
 inline constexpr int kPoseMethods = 4;  // HM, CRM, ZM, ZM (DM642)
 inline constexpr int kPoseStep = 4;     // first "within one step" field
 inline constexpr int kPoseScale = 8;    // ZM's scale estimate
+inline constexpr int kPoseFused = 9, kPoseFusedStep = 10, kPoseFusedIou = 11, kPoseFusedSide = 12,
+                     kPoseMomentIou = 13;
 inline constexpr const char* kDm642Method = "ZM (DM642)";
+inline constexpr const char* kFusedPoseMethod = "ZM + visible part";
 inline constexpr int kIdentMethods = 5;
 inline constexpr const char* kIdentMethodNames[kIdentMethods] = {"HM", "CRM", "ZM", "SIFT",
                                                                  "ASIFT"};
+inline constexpr int kIdentZmClass = 5, kIdentSiftClass = 6, kIdentFused = 7,
+                     kIdentFusedClass = 8, kIdentMomentMargin = 9, kIdentFeatureMargin = 10,
+                     kIdentFeatureMatches = 11;
+inline constexpr int kIdentFields = 12;
+inline constexpr const char* kFusedIdentMethod = "ZM + SIFT";
 
 // The databases and identifiers a query is evaluated against, built once
 // before any child process starts.
@@ -72,17 +88,20 @@ class EvalContext {
   bool features() const { return features_; }
   int feature_count(int kind) const { return feature_counts_[kind]; }  // over the database
   int asift_images() const { return asift_images_; }
+  const perception::FusedIdentificationOptions& fusion() const { return fusion_; }
 
  private:
   EvalContext() = default;
   Status LoadIdentification(const LeaderEvalOptions& o);
   Status LoadPose(const LeaderEvalOptions& o);
   Status LoadDm642();
+  Status LoadSilhouettes();
   cv::Mat Distort(const Query& q, const cv::Mat& image, const cv::Mat& segmentation) const;
   std::vector<double> Identify(const Query& q, const cv::Mat& image) const;
   std::vector<double> Pose(const Query& q, const cv::Mat& image) const;
 
   std::uint64_t seed_ = 1;
+  double range_prior_ = 1.0;
   bool identification_ = false, features_ = false;
   int asift_images_ = 0;
   std::filesystem::path ident_dir_, pose_dir_;
@@ -95,6 +114,10 @@ class EvalContext {
   // otherwise): rebuilt from the database's images on the kernel's 64 x 64
   // layout, looked up in fixed point (dm642/leader_kernels.h).
   std::shared_ptr<const perception::PoseTable> dm642_table_;
+  // The pose database's views as masks, in the tables' order, for the fused
+  // pose's visible-part match.
+  std::unique_ptr<perception::SilhouetteMatcher> silhouettes_;
+  perception::FusedIdentificationOptions fusion_;
 };
 
 // Writes the tables, charts, per-level and per-query files and eval.json;

@@ -65,6 +65,7 @@ render::GroundTruth TruthFromMask(const cv::Mat& segmentation) {
 StatusOr<std::unique_ptr<EvalContext>> EvalContext::Load(const LeaderEvalOptions& o) {
   std::unique_ptr<EvalContext> c(new EvalContext);
   c->seed_ = o.seed;
+  c->range_prior_ = o.range_prior;
   c->identification_ = o.identification;
   c->features_ = o.identification && o.features;
   c->asift_images_ = o.asift_images < 0 ? o.images : o.asift_images;
@@ -99,7 +100,23 @@ Status EvalContext::LoadPose(const LeaderEvalOptions& o) {
     }
     tables_.push_back(std::move(table).value());
   }
+  if (Status st = LoadSilhouettes(); !st.ok()) return st;
   if (o.dm642) return LoadDm642();
+  return Status::Ok();
+}
+
+// The views as masks, binarised as the tables' were, for the fused pose.
+Status EvalContext::LoadSilhouettes() {
+  auto matcher = perception::SilhouetteMatcher::Create({});
+  if (!matcher.ok()) return Status::Internal(matcher.status().message());
+  silhouettes_ = std::move(matcher).value();
+  for (const ViewLabel& v : pose_labels_.views) {
+    const cv::Mat image = cv::imread((pose_dir_ / v.image).string(), cv::IMREAD_COLOR);
+    if (image.empty()) return Status::Error((pose_dir_ / v.image).string() + ": cannot read");
+    if (Status st = silhouettes_->Add(v.object, v.angles, ForegroundMask(image)); !st.ok()) {
+      return Status::Error((pose_dir_ / v.image).string() + ": " + st.message());
+    }
+  }
   return Status::Ok();
 }
 
@@ -198,22 +215,35 @@ std::vector<double> EvalContext::Identify(const Query& q, const cv::Mat& image) 
   const cv::Mat fg = ForegroundMask(image);
   std::vector<double> r(kRecordWidth, kNaN);
   int zm_class = -1, sift_class = -1;
+  std::vector<perception::MomentMatch> zm_ranked;
   for (size_t k = 0; k < moment_ids_.size(); ++k) {
     const perception::MomentMatch m = moment_ids_[k]->Identify(fg);
     r[k] = m.object_index == truth ? 1 : 0;
-    if (k == 2) zm_class = m.object_index;
+    if (k == 2) {
+      zm_class = m.object_index;
+      zm_ranked = moment_ids_[k]->Rank(fg);
+    }
   }
+  r[kIdentZmClass] = zm_class;
   if (!feature_ids_.empty()) {
     const cv::Mat view = FeatureView(image, fg);
+    perception::FeatureMatch sift;
     for (size_t k = 0; k < feature_ids_.size(); ++k) {
       if (k == 1 && q.index >= asift_images_) continue;
       const perception::FeatureMatch m = feature_ids_[k]->Identify(view);
       r[3 + k] = m.object_index == truth ? 1 : 0;
-      if (k == 0) sift_class = m.object_index;
+      if (k == 0) sift = m;
     }
+    sift_class = sift.object_index;
+    const perception::FusedIdentification f =
+        perception::FuseIdentification(zm_ranked, sift, fusion_);
+    r[kIdentFused] = f.object_index == truth ? 1 : 0;
+    r[kIdentFusedClass] = f.object_index;
+    r[kIdentMomentMargin] = f.moment_margin;
+    r[kIdentFeatureMargin] = f.feature_margin;
+    r[kIdentFeatureMatches] = f.feature_matches;
   }
-  r[5] = zm_class;
-  r[6] = sift_class;
+  r[kIdentSiftClass] = sift_class;
   return r;
 }
 
@@ -228,11 +258,31 @@ std::vector<double> EvalContext::Pose(const Query& q, const cv::Mat& image) cons
     r[kPoseStep + field] = e.found && SamePose(e.angles, v.angles, step + 1e-6) ? 1 : 0;
     return e;
   };
+  perception::PoseEstimate zm;
   for (size_t k = 0; k < tables_.size(); ++k) {
     const perception::PoseEstimate e = score(*tables_[k], static_cast<int>(k));
-    if (k == 2) r[kPoseScale] = e.found ? e.scale : kNaN;
+    if (k == 2) {
+      r[kPoseScale] = e.found ? e.scale : kNaN;
+      zm = e;
+    }
   }
   if (dm642_table_) score(*dm642_table_, kPoseMethods - 1);
+  // The fused pose: ZM's entry, seen whole at ZM's own scale estimate, or
+  // the best visible-part match at the range prior, whichever explains the
+  // mask better. The prior is the tables' reference range for every query
+  // (what a tracker that held the range through an occlusion supplies): the
+  // queries' true range except in Test 1, where it is wrong by the factor.
+  const perception::SilhouetteMatch part = silhouettes_->Match(fg, v.object, 1.0 / range_prior_);
+  const double whole =
+      zm.found ? silhouettes_->ScoreWhole(zm.entry, fg, 1.0 / std::sqrt(zm.scale)) : 0;
+  r[kPoseFusedIou] = part.found ? part.iou : kNaN;
+  r[kPoseFusedSide] = part.found ? static_cast<double>(part.side) : kNaN;
+  r[kPoseMomentIou] = zm.found ? whole : kNaN;
+  const bool use_part = part.found && (!zm.found || part.iou > whole);
+  const bool found = use_part || zm.found;
+  const perception::PoseAngles angles = use_part ? part.angles : zm.angles;
+  r[kPoseFused] = found && SamePose(angles, v.angles, 1e-6) ? 1 : 0;
+  r[kPoseFusedStep] = found && SamePose(angles, v.angles, step + 1e-6) ? 1 : 0;
   return r;
 }
 

@@ -35,7 +35,7 @@ constexpr PaperCell kNa{};
 
 // Table 2: ZM 99 / 100 / 100 / 97 / 100 / 57.5 %, SIFT and ASIFT 100 % in
 // every column; no numbers for HM and CRM.
-PaperCell IdentPaper(int method, int column) {
+PaperCell IdentPaper(const std::string& method, int column) {
   static const PaperCell kZm[kColumns] = {{99, 99, "99"},
                                           {100, 100, "100"},
                                           {100, 100, "100"},
@@ -43,15 +43,15 @@ PaperCell IdentPaper(int method, int column) {
                                           {100, 100, "100"},
                                           {57.5, 57.5, "57.5"},
                                           kNa};
-  if (method == 2) return kZm[column];
-  if (method >= 3 && column < kTestCount) return {100, 100, "100"};
+  if (method == "ZM") return kZm[column];
+  if ((method == "SIFT" || method == "ASIFT") && column < kTestCount) return {100, 100, "100"};
   return kNa;
 }
 
 // Tables 3 and 4: Zernike best, roughly 81-96 % across the distortions,
 // about 52-54 % under occlusion, 100 % for scale 0.7-1.2 without distortion.
-PaperCell PosePaper(int method, int column) {
-  if (method != 2) return kNa;
+PaperCell PosePaper(const std::string& method, int column) {
+  if (method != "ZM") return kNa;
   switch (column) {
     case kScale:
       return kNa;
@@ -95,7 +95,7 @@ struct TableSpec {
   std::string stem, title, note;
   std::vector<std::string> methods;
   std::vector<std::vector<double>> ours;
-  PaperCell (*paper)(int, int);
+  PaperCell (*paper)(const std::string&, int);
   std::vector<std::pair<std::string, std::vector<double>>> extra;  // more "ours" rows
 };
 
@@ -127,7 +127,7 @@ Status WriteTable(const TableSpec& t, const fs::path& dir, std::vector<fs::path>
     ChartBar bar{t.methods[m], t.ours[m], {}};
     for (int c = 0; c < kColumns; ++c) {
       ours.push_back(Percent(t.ours[m][c]));
-      const PaperCell p = t.paper(static_cast<int>(m), c);
+      const PaperCell p = t.paper(t.methods[m], c);
       paper.push_back(p.text);
       bar.paper.push_back({p.lo, p.hi});
     }
@@ -158,12 +158,14 @@ std::string Num(double v) { return std::isfinite(v) ? FormatNumber(v) : std::str
 Status WriteQueries(const EvalContext& c, const std::vector<Query>& queries,
                     const std::vector<std::vector<double>>& records, int set,
                     const fs::path& path) {
-  std::string csv = set == kPose
-                        ? "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,ZM_DM642,"
-                          "HM_step,CRM_step,ZM_step,ZM_DM642_step,ZM_scale\n"
-                        : "test,query,image,class,level,HM,CRM,ZM,SIFT,ASIFT,ZM_class,SIFT_class\n";
-  // Identification records use their first kIdentMethods + 2 fields.
-  const int fields = set == kPose ? kRecordWidth : kIdentMethods + 2;
+  std::string csv =
+      set == kPose
+          ? "test,query,image,pitch_deg,yaw_deg,roll_deg,level,HM,CRM,ZM,ZM_DM642,"
+            "HM_step,CRM_step,ZM_step,ZM_DM642_step,ZM_scale,fused,fused_step,part_iou,"
+            "part_side,ZM_iou\n"
+          : "test,query,image,class,level,HM,CRM,ZM,SIFT,ASIFT,ZM_class,SIFT_class,fused,"
+            "fused_class,ZM_margin,SIFT_margin,SIFT_matches\n";
+  const int fields = set == kPose ? kRecordWidth : kIdentFields;
   const DbLabels& l = c.labels(set);
   for (size_t i = 0; i < queries.size(); ++i) {
     const Query& q = queries[i];
@@ -176,9 +178,17 @@ Status WriteQueries(const EvalContext& c, const std::vector<Query>& queries,
     csv += "," + LevelText(q.test, q.level);
     const auto& r = records[i];
     for (int k = 0; k < fields; ++k) {
-      const bool is_class = set == kIdentification && k >= kIdentMethods;
-      csv += "," + (is_class && r[k] >= 0 ? l.classes[static_cast<size_t>(r[k])]
-                                          : (is_class ? std::string() : Num(r[k])));
+      const bool is_class = set == kIdentification && (k == kIdentZmClass ||
+                                                       k == kIdentSiftClass ||
+                                                       k == kIdentFusedClass);
+      if (set == kPose && k == kPoseFusedSide && std::isfinite(r[k])) {
+        csv += std::string(",") +
+               perception::CutSideName(static_cast<perception::CutSide>(static_cast<int>(r[k])));
+      } else if (is_class) {
+        csv += "," + (r[k] >= 0 ? l.classes[static_cast<size_t>(r[k])] : std::string());
+      } else {
+        csv += "," + Num(r[k]);
+      }
     }
     csv += "\n";
   }
@@ -188,7 +198,7 @@ Status WriteQueries(const EvalContext& c, const std::vector<Query>& queries,
 // Accuracy per test level: set, test, level, method, queries, percent.
 std::string LevelRows(const std::vector<Query>& queries,
                       const std::vector<std::vector<double>>& records, int set,
-                      const std::vector<std::string>& methods) {
+                      const std::vector<std::string>& methods, const std::vector<int>& fields) {
   std::string csv;
   const std::string name = set == kPose ? "pose" : "identification";
   for (int t = 0; t < kTestCount; ++t) {
@@ -199,7 +209,10 @@ std::string LevelRows(const std::vector<Query>& queries,
         const Query& q = queries[i];
         if (q.set != set || q.test != t || q.level.a != level.a || q.level.b != level.b) continue;
         ++n;
-        for (size_t m = 0; m < methods.size(); ++m) hits[m] += records[i][m];
+        for (size_t m = 0; m < methods.size(); ++m) {
+          const double v = records[i][fields[m]];
+          if (std::isfinite(v)) hits[m] += v;
+        }
       }
       if (n == 0) continue;
       for (size_t m = 0; m < methods.size(); ++m) {
@@ -264,14 +277,27 @@ Status WriteEvalOutputs(const LeaderEvalOptions& o, const EvalContext& c,
                         " queries of each test only (its cost)."
                   : std::string());
     const int methods = !c.features() ? 3 : (c.asift_images() > 0 ? kIdentMethods : 4);
-    for (int m = 0; m < methods; ++m) {
-      t.methods.push_back(kIdentMethodNames[m]);
-      t.ours.push_back(Accuracy(queries, records, kIdentification, m));
+    std::vector<int> fields;
+    for (int m = 0; m < methods; ++m) fields.push_back(m);
+    if (c.features()) {
+      fields.push_back(kIdentFused);
+      t.note +=
+          " ZM + SIFT: ZM and SIFT fused by a confidence rule (SIFT's answer where it has at "
+          "least " +
+          std::to_string(c.fusion().min_matches) + " kept matches and " +
+          FormatNumber(c.fusion().feature_margin) +
+          " times any other class's, and ZM's second class is nearer than " +
+          FormatNumber(c.fusion().moment_margin) +
+          " times its first; ZM's otherwise), beside the paper's methods.";
+    }
+    for (int field : fields) {
+      t.methods.push_back(field == kIdentFused ? kFusedIdentMethod : kIdentMethodNames[field]);
+      t.ours.push_back(Accuracy(queries, records, kIdentification, field));
       result->identification.push_back({t.methods.back(), t.ours.back()});
     }
     t.paper = IdentPaper;
     if (Status st = WriteTable(t, o.out_dir, &result->files); !st.ok()) return st;
-    levels += LevelRows(queries, records, kIdentification, t.methods);
+    levels += LevelRows(queries, records, kIdentification, t.methods, fields);
     const fs::path q = o.out_dir / "queries_identification.csv";
     if (Status st = WriteQueries(c, queries, records, kIdentification, q); !st.ok()) return st;
     result->files.push_back(q);
@@ -288,15 +314,29 @@ Status WriteEvalOutputs(const LeaderEvalOptions& o, const EvalContext& c,
            "values. Rows '+-1 step': every angle within one grid step. The paper's values are "
            "the ranges quoted for Zernike moments; it gives no numbers for HM and CRM.";
   const int methods = c.dm642() ? kPoseMethods : kPoseMethods - 1;
+  std::vector<int> fields;
   for (int m = 0; m < methods; ++m) {
+    fields.push_back(m);
     t.methods.push_back(m < 3 ? leader_internal::kKinds[m].method : kDm642Method);
     t.ours.push_back(Accuracy(queries, records, kPose, m));
     result->pose.push_back({t.methods.back(), t.ours.back()});
   }
+  fields.push_back(kPoseFused);
+  t.methods.push_back(kFusedPoseMethod);
+  t.ours.push_back(Accuracy(queries, records, kPose, kPoseFused));
+  result->pose.push_back({t.methods.back(), t.ours.back()});
   for (int m = 0; m < methods; ++m) {
     t.extra.push_back(
         {t.methods[m] + " +-1 step", Accuracy(queries, records, kPose, kPoseStep + m)});
   }
+  t.extra.push_back({std::string(kFusedPoseMethod) + " +-1 step",
+                     Accuracy(queries, records, kPose, kPoseFusedStep)});
+  t.note +=
+      " ZM + visible part: ZM's entry, or the view whose part left visible after a straight "
+      "cut from one side best overlaps the mask at the range prior (" +
+      FormatNumber(o.range_prior) +
+      " x the database's reference range, for every query), whichever overlaps better "
+      "(silhouette_match.h), beside the paper's methods.";
   if (c.dm642()) {
     t.note +=
         " ZM (DM642): the same Zernike look-up on the DM642 fixed-point kernels (Q15 "
@@ -304,7 +344,7 @@ Status WriteEvalOutputs(const LeaderEvalOptions& o, const EvalContext& c,
   }
   t.paper = PosePaper;
   if (Status st = WriteTable(t, o.out_dir, &result->files); !st.ok()) return st;
-  levels += LevelRows(queries, records, kPose, t.methods);
+  levels += LevelRows(queries, records, kPose, t.methods, fields);
   const fs::path q = o.out_dir / ("queries_pose_db" + std::to_string(o.db) + ".csv");
   if (Status st = WriteQueries(c, queries, records, kPose, q); !st.ok()) return st;
   result->files.push_back(q);
@@ -316,6 +356,7 @@ Status WriteEvalOutputs(const LeaderEvalOptions& o, const EvalContext& c,
   j["db"] = o.db;
   j["images_per_test"] = n;
   j["seed"] = o.seed;
+  j["range_prior"] = o.range_prior;
   j["tests"] = LeaderTestNames();
   if (c.identification()) {
     j["identification"] = RowsJson(result->identification);

@@ -102,6 +102,11 @@ struct LeaderEvalOptions {
   // kernels (dm642/leader_kernels.h), its table rebuilt from the
   // database's images on the kernel's 64 x 64 layout.
   bool dm642 = false;
+  // The range prior of the fused pose row (ZM + visible part), in reference
+  // ranges: 1, the database's own range, is what a tracker that held the
+  // range through the occlusion supplies; other values show how a wrong
+  // prior costs.
+  double range_prior = 1.0;
   bool progress = false;
   Status Validate() const;
 };

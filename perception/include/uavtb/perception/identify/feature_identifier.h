@@ -60,6 +60,9 @@ struct FeatureMatch {
   int object_index = -1;  // -1: no database image shares a kept match
   size_t entry = 0;       // position among the images added
   int matches = 0;        // kept matches with that image
+  // Most kept matches with an image of any other object (0 when none): the
+  // margin matches / other_matches is the answer's confidence.
+  int other_matches = 0;
   // Kept matches with every database image, in the order they were added.
   std::vector<int> matches_per_entry;
   bool found() const { return object_index >= 0; }

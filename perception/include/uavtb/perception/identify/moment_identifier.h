@@ -52,6 +52,10 @@ class MomentIdentifier {
   // The nearest entry to the mask's signature; not found for an empty
   // database or a mask with no extent.
   virtual MomentMatch Identify(const cv::Mat& mask) const = 0;
+  // The nearest entry of each object, nearest first (ties: the object whose
+  // entry was added first); empty where Identify finds nothing. The first is
+  // Identify's answer; the second's distance over the first's is its margin.
+  virtual std::vector<MomentMatch> Rank(const cv::Mat& mask) const = 0;
   virtual const std::vector<MomentEntry>& entries() const = 0;
   virtual const MomentSignature& signature() const = 0;
 };
