@@ -2,7 +2,7 @@
 # one's scenario, seeds 1-3, the defect alone on the follower's nose camera
 # (docs/sweep.md). Run: build/bin/uavtb sweep examples/sweeps/leader_occlusion.yaml -j 2
 name: leader_occlusion
-tags: [slow, robustness]
+tags: [slow, breakdown]
 scenario: ../../scenarios/leader_moments.yaml
 seeds: [1, 2, 3]
 set: {duration: 40}

@@ -115,6 +115,50 @@ TEST_F(CliRegressTest, BaselineIsWrittenThenHeldThenBroken) {
   EXPECT_NE(r.output.find("baseline formation_error_rms"), std::string::npos) << r.output;
 }
 
+// A sweep spec among the scenarios is a family of runs, one per grid point
+// and seed, judged by the spec's bounds rather than the scenario's own
+// expectations; its tags select it like a scenario's.
+TEST_F(CliRegressTest, ASweepSpecIsOneRunPerPointAndSeedJudgedByItsBounds) {
+  Scenario("a.yaml", "plain");
+  std::ofstream(dir_ / "suite" / "s.yaml")
+      << "name: family\n"
+         "tags: [robust]\n"
+         "scenario: a.yaml\n"
+         "seeds: [1, 2]\n"
+         "metrics:\n"
+         "  - {metric: formation_error_rms, max: 1.5}\n"
+         "  - {metric: longest_lost_s, max: 1.0}\n"
+         "  - {metric: formation_error_max}\n"
+         "axes:\n"
+         "  - key: cameras[follower/nose].injectors[+gaussian_noise].variance\n"
+         "    levels: [none, 0.5]\n";
+  CliResult r = Regress("--tag robust");
+  // Variance 0.5 hides the leader: that point fails on both seeds.
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("2 of 4 runs passed (1 scenarios skipped by tag)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("cameras[follower/nose].injectors[+gaussian_noise].variance=0.5"),
+            std::string::npos)
+      << r.output;
+  const std::string junit = ReadText(dir_ / "out" / "junit.xml");
+  EXPECT_EQ(Count(junit, "<testcase "), 4u);
+  EXPECT_NE(junit.find("tests=\"4\" failures=\"2\""), std::string::npos) << junit;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(family/[a-z_]+/p0001)"))) << r.output;
+  const std::string point = m[1].str();
+  EXPECT_TRUE(fs::exists(dir_ / "out" / point / "seed2" / "report.json"));
+  // Only the spec's two bounds are checked: the scenario's own three
+  // expectations (formation_error_max among them) are not.
+  const std::string summary = ReadText(dir_ / "out" / "summary.txt");
+  EXPECT_EQ(summary.find("formation_error_max"), std::string::npos) << summary;
+  EXPECT_EQ(Count(summary, "longest_lost_s"), 2u) << summary;  // the failing point's two seeds
+  // Skipped by its tag, the spec leaves the scenario alone.
+  r = Regress("--skip-tag robust");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 of 1 runs passed (1 scenarios skipped by tag)"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(CliRegressTest, BadInputIsExitTwoAndRunsNothing) {
   Scenario("a.yaml", "ok_a");
   Scenario("b.yaml", "bad_b", {{"duration: 8", "duraton: 8"}});

@@ -21,3 +21,11 @@ add_test(NAME regress_fast
   COMMAND uavtb regress ${UAVTB_SOURCE_DIR}/scenarios --tag fast --no-video -j 2
           --out ${CMAKE_BINARY_DIR}/regress_fast)
 set_tests_properties(regress_fast PROPERTIES LABELS scenario)
+# The robustness guard: both leader pipelines through the camera defects they
+# hold (examples/sweeps/robustness_fast.yaml, a sweep spec run as regression
+# runs). The full acceptance is `uavtb regress examples/sweeps --tag
+# robustness` (docs/regress.md).
+add_test(NAME regress_robustness_fast
+  COMMAND uavtb regress ${UAVTB_SOURCE_DIR}/examples/sweeps/robustness_fast.yaml --no-video -j 2
+          --out ${CMAKE_BINARY_DIR}/regress_robustness_fast)
+set_tests_properties(regress_robustness_fast PROPERTIES LABELS scenario)

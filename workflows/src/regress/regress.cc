@@ -12,12 +12,14 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
 #include "regress/regress_internal.h"
 #include "uavtb/core/atomic_file.h"
 #include "uavtb/scenarios/loader.h"
 #include "uavtb/workflows/process_pool.h"
 #include "uavtb/workflows/run_child.h"
+#include "uavtb/workflows/sweep.h"
 
 namespace uavtb::workflows {
 namespace {
@@ -29,7 +31,50 @@ struct Job {
   std::string scenario;
   fs::path file;
   std::uint64_t seed = 0;
+  // From a sweep spec: the point's keys, and the spec's bounds, which judge
+  // the run in place of the scenario's own expectations.
+  std::vector<std::string> set;
+  std::vector<SweepMetric> bounds;
+  bool from_sweep = false;
 };
+
+// A sweep spec (sweep.h) rather than a scenario: a mapping with `axes`.
+bool IsSweepSpec(const fs::path& file) {
+  try {
+    const YAML::Node n = YAML::LoadFile(file.string());
+    return n.IsMap() && n["axes"] && n["scenario"];
+  } catch (const YAML::Exception&) {
+    return false;  // the scenario loader names what is wrong
+  }
+}
+
+// One job per grid point, variant and seed: "<spec>/<variant>/p<k>".
+void AddSweepJobs(const SweepSpec& spec, std::vector<Job>* jobs) {
+  const std::vector<SweepPoint> grid = SweepGrid(spec);
+  for (size_t p = 0; p < grid.size(); ++p) {
+    for (size_t v = 0; v < spec.variants.size(); ++v) {
+      char point[32];
+      std::snprintf(point, sizeof point, "p%04zu", p);
+      std::vector<std::string> set;
+      for (const scenarios::ScenarioOverride& o :
+           SweepPointOverrides(spec, static_cast<int>(v), grid[p])) {
+        set.push_back(o.key + "=" + o.value);
+      }
+      for (const std::uint64_t seed : spec.seeds) {
+        Job job;
+        job.scenario = spec.name + "/" + spec.variants[v].name + "/" + point;
+        job.file = spec.variants[v].scenario;
+        job.seed = seed;
+        job.set = set;
+        job.from_sweep = true;
+        for (const SweepMetric& m : spec.metrics) {
+          if (m.bounded()) job.bounds.push_back(m);
+        }
+        jobs->push_back(std::move(job));
+      }
+    }
+  }
+}
 
 bool HasAny(const std::vector<std::string>& tags, const std::vector<std::string>& wanted) {
   return std::any_of(tags.begin(), tags.end(), [&](const std::string& t) {
@@ -59,6 +104,21 @@ StatusOr<std::vector<Job>> FindJobs(const RegressOptions& o, int* skipped) {
   std::vector<Job> jobs;
   std::map<std::string, fs::path> names;
   for (const fs::path& f : files) {
+    if (IsSweepSpec(f)) {
+      StatusOr<SweepSpec> spec = LoadSweepSpec(f);
+      if (!spec.ok()) return spec.status();
+      if (auto [it, fresh] = names.emplace(spec->name, f); !fresh) {
+        return Status::Error(f.string() + ": name '" + spec->name + "' is also used by " +
+                             it->second.string() + " (their outputs would collide)");
+      }
+      if (HasAny(spec->tags, o.skip_tags) ||
+          (!o.only_tags.empty() && !HasAny(spec->tags, o.only_tags))) {
+        ++*skipped;
+        continue;
+      }
+      AddSweepJobs(*spec, &jobs);
+      continue;
+    }
     StatusOr<Scenario> s = LoadScenarioFile(f);
     if (!s.ok()) return s.status();
     if (auto [it, fresh] = names.emplace(s->name, f); !fresh) {
@@ -71,14 +131,21 @@ StatusOr<std::vector<Job>> FindJobs(const RegressOptions& o, int* skipped) {
     }
     const std::vector<std::uint64_t> seeds =
         s->seeds.empty() ? std::vector<std::uint64_t>{s->seed} : s->seeds;
-    for (const std::uint64_t seed : seeds) jobs.push_back({s->name, f, seed});
+    for (const std::uint64_t seed : seeds) {
+      Job job;
+      job.scenario = s->name;
+      job.file = f;
+      job.seed = seed;
+      jobs.push_back(std::move(job));
+    }
   }
   return jobs;
 }
 
-// Metrics and expectation checks from a finished run's report.json.
+// Metrics and expectation checks from a finished run's report.json (a
+// sweep point's: its spec's bounds instead of the scenario's expectations).
 // `how`: how the child ended (ChildExit::Describe).
-void ReadReport(RegressRun& run, const std::string& how) {
+void ReadReport(RegressRun& run, const Job& job, const std::string& how) {
   const fs::path report = run.dir / "report.json";
   if (run.exit_code != 0 && run.exit_code != 1) {
     run.error = "uavtb run ended with " + how + ": " + LastLines(ReadText(run.dir / "run.log"), 3);
@@ -92,6 +159,20 @@ void ReadReport(RegressRun& run, const std::string& how) {
     return;
   }
   for (const auto& [name, value] : j["metrics"].items()) run.metrics[name] = JsonNumber(value);
+  if (job.from_sweep) {
+    for (const SweepMetric& m : job.bounds) {
+      RegressCheck c;
+      c.metric = m.metric;
+      c.kind = "expectation";
+      c.min = m.min;
+      c.max = m.max;
+      const auto it = run.metrics.find(m.metric);
+      c.value = it == run.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+      c.pass = m.Passes(c.value);
+      run.checks.push_back(c);
+    }
+    return;
+  }
   for (const auto& e : j["expectations"]) {
     RegressCheck c;
     c.metric = e["metric"].get<std::string>();
@@ -128,15 +209,20 @@ StatusOr<RegressResult> Regress(const RegressOptions& o) {
     run.scenario = job.scenario;
     run.file = job.file;
     run.seed = job.seed;
+    run.set = job.set;
     run.dir = o.out_dir / job.scenario / ("seed" + std::to_string(job.seed));
   }
   ProcessPoolCallbacks cb;
   cb.on_start = [&](int task) { started[task] = std::chrono::steady_clock::now(); };
   cb.child = [&](int task, int) {
     const Job& job = (*jobs)[task];
-    return ExecUavtbRun(
-        o.uavtb, job.file, job.seed, result.runs[task].dir,
-        o.video ? std::vector<std::string>{} : std::vector<std::string>{"--no-video"});
+    std::vector<std::string> args;
+    if (!o.video) args.push_back("--no-video");
+    for (const std::string& kv : job.set) {
+      args.push_back("--set");
+      args.push_back(kv);
+    }
+    return ExecUavtbRun(o.uavtb, job.file, job.seed, result.runs[task].dir, args);
   };
   cb.on_exit = [&](const ChildExit& e) {
     RegressRun& run = result.runs[e.task];
@@ -144,7 +230,7 @@ StatusOr<RegressResult> Regress(const RegressOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started[e.task]).count();
     run.exit_code = e.exit_code;
     ++done;
-    ReadReport(run, e.Describe());
+    ReadReport(run, (*jobs)[e.task], e.Describe());
     if (baseline && !o.update_baseline && run.error.empty()) CompareWithBaseline(*baseline, run);
     run.pass = run.error.empty() && std::all_of(run.checks.begin(), run.checks.end(),
                                                 [](const RegressCheck& c) { return c.pass; });

@@ -83,6 +83,13 @@ std::string Summary(const RegressResult& r) {
                   static_cast<unsigned long long>(run.seed), Verdict(run).c_str(), run.wall_s,
                   why.c_str());
     s << line;
+    // A sweep point's keys, under its first seed's line.
+    const bool first_seed = &run == &r.runs.front() || (&run - 1)->scenario != run.scenario;
+    if (!run.set.empty() && first_seed) {
+      std::string keys;
+      for (const std::string& kv : run.set) keys += (keys.empty() ? "" : ", ") + kv;
+      s << "    " << keys << "\n";
+    }
   }
   int passed = 0;
   for (const auto& run : r.runs) passed += run.pass ? 1 : 0;
@@ -110,8 +117,10 @@ std::string Html(const RegressResult& r, const fs::path& out_dir) {
        "<th>result</th><th>checks</th><th>plots</th><th>video</th></tr>\n";
   for (const auto& run : r.runs) {
     const fs::path rel = fs::relative(run.dir, out_dir);
-    h << "<tr><td>" << EscapeMarkup(run.scenario) << "<br><small>" << EscapeMarkup(run.file.filename().string())
-      << "</small></td><td>" << run.seed << "</td><td class=\"" << Verdict(run) << "\">"
+    h << "<tr><td>" << EscapeMarkup(run.scenario) << "<br><small>"
+      << EscapeMarkup(run.file.filename().string());
+    for (const std::string& kv : run.set) h << "<br>" << EscapeMarkup(kv);
+    h << "</small></td><td>" << run.seed << "</td><td class=\"" << Verdict(run) << "\">"
       << Verdict(run) << "<br><small>" << FormatNumber(run.wall_s) << " s</small></td><td><ul>";
     if (!run.error.empty()) h << "<li>" << EscapeMarkup(run.error) << "</li>";
     for (const auto& c : run.checks) {

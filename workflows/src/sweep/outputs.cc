@@ -228,16 +228,6 @@ std::string HtmlPage(const SweepSpec& spec, const SweepResult& r,
 
 }  // namespace
 
-std::vector<scenarios::ScenarioOverride> PointOverrides(const SweepSpec& spec, int variant,
-                                                        const SweepPoint& point) {
-  std::vector<scenarios::ScenarioOverride> set = spec.variants[variant].set;
-  for (size_t i = 0; i < point.size(); ++i) {
-    const std::string& level = spec.axes[i].levels[point[i]];
-    if (level != "none") set.push_back({spec.axes[i].key, level});
-  }
-  return set;
-}
-
 double LevelX(const SweepAxis& axis, int level) {
   const std::string& text = axis.levels[level];
   if (text == "none") return 0.0;

@@ -219,13 +219,9 @@ class SpecParser {
     if (spec_.axes.size() < 2) return;
     for (const SweepPoint& p : grid) {
       for (const SweepVariant& v : spec_.variants) {
-        std::vector<ScenarioOverride> set = v.set;
-        for (size_t i = 0; i < p.size(); ++i) {
-          if (spec_.axes[i].levels[p[i]] != "none") {
-            set.push_back({spec_.axes[i].key, spec_.axes[i].levels[p[i]]});
-          }
-        }
-        if (auto s = LoadScenarioFile(v.scenario, set); !s.ok()) {
+        const int variant = static_cast<int>(&v - spec_.variants.data());
+        if (auto s = LoadScenarioFile(v.scenario, SweepPointOverrides(spec_, variant, p));
+            !s.ok()) {
           axes.Fail("variant '" + v.name + "': " + s.status().message());
           return;
         }
@@ -244,6 +240,16 @@ bool SweepMetric::Passes(double value) const {
   if (!bounded()) return true;
   if (std::isnan(value)) return false;
   return (!min || value >= *min) && (!max || value <= *max);
+}
+
+std::vector<ScenarioOverride> SweepPointOverrides(const SweepSpec& spec, int variant,
+                                                  const SweepPoint& point) {
+  std::vector<ScenarioOverride> set = spec.variants[variant].set;
+  for (size_t i = 0; i < point.size(); ++i) {
+    const std::string& level = spec.axes[i].levels[point[i]];
+    if (level != "none") set.push_back({spec.axes[i].key, level});
+  }
+  return set;
 }
 
 std::vector<SweepPoint> SweepGrid(const SweepSpec& spec) {

@@ -59,7 +59,7 @@ std::vector<Task> Tasks(const SweepSpec& spec, const fs::path& out) {
         t.seed = seed;
         t.dir = out / "runs" / spec.variants[v].name / Numbered("p", static_cast<long>(p), 4) /
                 ("seed" + std::to_string(seed));
-        t.set = sweep_internal::PointOverrides(spec, t.variant, grid[p]);
+        t.set = SweepPointOverrides(spec, t.variant, grid[p]);
         tasks.push_back(std::move(t));
       }
     }

@@ -11,11 +11,6 @@
 
 namespace uavtb::workflows::sweep_internal {
 
-// The keys a run of `variant` at `point` is flown with: the variant's set,
-// then each axis' level (none leaves its key alone).
-std::vector<scenarios::ScenarioOverride> PointOverrides(const SweepSpec& spec, int variant,
-                                                        const SweepPoint& point);
-
 // Every bounded metric's, and "all" metrics', breakdown per variant and per
 // combination of the levels of the axes after the first.
 std::vector<SweepBreakdown> Breakdowns(const SweepSpec& spec, const std::vector<SweepRun>& runs);

@@ -1,6 +1,9 @@
 // Scenario regression (`uavtb regress`, docs/regress.md): every scenario file
 // under some paths, once per seed of its `seeds` list (else its `seed`), each
-// run in its own `uavtb run` process, several at a time. Each run's verdict
+// run in its own `uavtb run` process, several at a time. A sweep spec among
+// the files (sweep.h) is a family of runs: each grid point, variant and seed
+// is one, named <spec>/<variant>/p<k> and judged by the spec's metric bounds
+// instead of the scenario's expectations. Each run's verdict
 // comes from its expectations and, with a baseline, from the stored metrics
 // within per-metric tolerances. Writes junit.xml, summary.txt and report.html
 // into the output folder; the runs' own outputs go to <out>/<scenario>/seed<k>/.
@@ -49,6 +52,8 @@ struct RegressRun {
   std::string scenario;  // its `name`
   std::filesystem::path file;
   std::uint64_t seed = 0;
+  // A sweep spec's point: the keys it sets ("key=value", as --set takes them).
+  std::vector<std::string> set;
   std::filesystem::path dir;  // its outputs
   int exit_code = -1;         // of `uavtb run`
   double wall_s = 0;

@@ -68,6 +68,11 @@ using SweepPoint = std::vector<int>;
 // The grid in run order: the first axis slowest.
 std::vector<SweepPoint> SweepGrid(const SweepSpec& spec);
 
+// The keys a point sets for a variant, as `--set` takes them: the spec's
+// and the variant's `set`, then each axis' level (none: left out).
+std::vector<scenarios::ScenarioOverride> SweepPointOverrides(const SweepSpec& spec, int variant,
+                                                             const SweepPoint& point);
+
 // The breakdown rule: values[level][seed] of one metric along one axis; the
 // first level at which more than half of the seeds fail `metric`'s bound,
 // or nullopt when it holds at every level (or is not bounded).
