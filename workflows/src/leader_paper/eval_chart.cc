@@ -1,6 +1,7 @@
 // The grouped bar chart of an eval-leader table: one group per test, one bar
 // per method (ours), the paper's value as a black mark over its bar (an
 // I-shaped mark for a quoted range).
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,7 +17,8 @@ constexpr int kLeft = 70, kRight = 20, kTop = 70, kBottom = 50;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
 const cv::Scalar kColours[] = {
-    {200, 120, 40}, {60, 160, 60}, {30, 110, 230}, {160, 70, 150}, {120, 120, 120}};  // BGR
+    {200, 120, 40}, {60, 160, 60}, {30, 110, 230}, {160, 70, 150}, {120, 120, 120},
+    {150, 150, 20}};  // BGR
 
 void Text(cv::Mat& img, const std::string& s, cv::Point p, double scale, bool centre = false) {
   int base = 0;
@@ -57,7 +59,7 @@ Status WriteBarChart(const std::string& title, const std::vector<std::string>& c
                 xb = static_cast<int>(x0 + (b + 1) * bar_w) - 2;
       const double ours = bars[b].ours[g];
       if (std::isfinite(ours)) {
-        cv::rectangle(img, {xa, y_of(ours)}, {xb, y_of(0)}, kColours[b % 5], cv::FILLED);
+        cv::rectangle(img, {xa, y_of(ours)}, {xb, y_of(0)}, kColours[b % std::size(kColours)], cv::FILLED);
       }
       const auto [lo, hi] = bars[b].paper[g];
       if (std::isfinite(lo) && std::isfinite(hi)) {
@@ -73,9 +75,11 @@ Status WriteBarChart(const std::string& title, const std::vector<std::string>& c
   Text(img, "ours:", {kLeft, 54}, 0.45);
   int lx = kLeft + 50;
   for (int b = 0; b < n; ++b) {
-    cv::rectangle(img, {lx, 42}, {lx + 14, 54}, kColours[b % 5], cv::FILLED);
+    cv::rectangle(img, {lx, 42}, {lx + 14, 54}, kColours[b % std::size(kColours)], cv::FILLED);
     Text(img, bars[b].method, {lx + 20, 54}, 0.45);
-    lx += 90;
+    int baseline = 0;
+    const int width = cv::getTextSize(bars[b].method, kFont, 0.45, 1, &baseline).width;
+    lx += std::max(90, 20 + width + 16);
   }
   cv::line(img, {lx, 48}, {lx + 14, 48}, kInk, 2);
   Text(img, "paper (I: a quoted range)", {lx + 20, 54}, 0.45);
