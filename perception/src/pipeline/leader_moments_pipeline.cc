@@ -112,6 +112,8 @@ LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
     const EgoMotion motion = stabilizer_->Update(grey);
     const cv::Matx33d* H = motion.valid ? &motion.H_curr_prev : nullptr;
     clock.Lap(LeaderStage::kStabilize);
+    grey = CompensateGain(grey, H);
+    clock.Lap(LeaderStage::kBgsub);
     const bool was_tracking = tracking_;
     const std::optional<Blob> blob =
         was_tracking ? Track(frame, grey, H, clock) : Search(frame, grey, H, ego, clock);
@@ -129,6 +131,62 @@ LeaderEstimate MomentsPipeline::Process(const PipelineInput& input) {
   LeaderEstimate estimate = tracker_.Update(detections_, frame.camera_model, ego, frame.stamp);
   clock.Lap(LeaderStage::kFilter);
   return estimate;
+}
+
+// Global light changes (a cloud over the sun, an automatic-exposure step)
+// multiply the whole frame by one gain, which a background model that
+// follows the light a grey level per frame (approximate median) or by a
+// learning rate cannot keep up with: the whole view turns foreground. The
+// gain against the model is the median ratio frame / model over a grid of
+// pixels well exposed in both (H carries the model's pixels into this
+// frame; the leader covers too few of them to move the median), and the
+// frame is divided by it, so the model and the threshold see the light they
+// learnt; pixels the camera clipped take the model's value. The host's step: the DM642 kernels (the paper's board) keep the
+// frame as it comes.
+cv::Mat MomentsPipeline::CompensateGain(const cv::Mat& grey, const cv::Matx33d* H) {
+  gain_ = 1.0;
+  if (!opt_.compensate_gain || res_.kernels) return grey;
+  const cv::Mat model = subtractor_->BackgroundImage();
+  if (model.empty() || model.size() != grey.size() || model.type() != CV_8UC1) return grey;
+  constexpr int kStep = 8, kLow = 16, kHigh = 240;
+  constexpr size_t kMinSamples = 200;
+  constexpr double kDeadband = 0.004;
+  const cv::Matx33d to_model = H != nullptr ? H->inv() : cv::Matx33d::eye();
+  std::vector<float> ratios;
+  ratios.reserve(static_cast<size_t>(grey.rows / kStep + 1) * (grey.cols / kStep + 1));
+  for (int y = kStep / 2; y < grey.rows; y += kStep) {
+    const uchar* g = grey.ptr<uchar>(y);
+    for (int x = kStep / 2; x < grey.cols; x += kStep) {
+      if (g[x] < kLow || g[x] > kHigh) continue;
+      const cv::Vec3d p = to_model * cv::Vec3d(x, y, 1.0);
+      if (!(std::abs(p[2]) > 1e-9)) continue;
+      const int xm = static_cast<int>(std::lround(p[0] / p[2]));
+      const int ym = static_cast<int>(std::lround(p[1] / p[2]));
+      if (xm < 0 || ym < 0 || xm >= model.cols || ym >= model.rows) continue;
+      const uchar b = model.at<uchar>(ym, xm);
+      if (b < kLow || b > kHigh) continue;
+      ratios.push_back(static_cast<float>(g[x]) / b);
+    }
+  }
+  if (ratios.size() < kMinSamples) return grey;
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  const double gain = ratios[ratios.size() / 2];
+  if (std::abs(gain - 1.0) < kDeadband) return grey;
+  gain_ = gain;
+  cv::Mat out;
+  grey.convertTo(out, CV_8U, 1.0 / gain);
+  // A clipped pixel (the sky blown out at 255, shadows crushed to 0) says
+  // nothing about the scene's value there: it takes the model's own.
+  const cv::Mat clipped = (grey >= 254) | (grey <= 1);
+  if (cv::countNonZero(clipped) > 0) {
+    cv::Mat registered = model;
+    if (H != nullptr) {
+      cv::warpPerspective(model, registered, cv::Mat(*H), model.size(), cv::INTER_LINEAR,
+                          cv::BORDER_REPLICATE);
+    }
+    registered.copyTo(out, clipped);
+  }
+  return out;
 }
 
 // The noise front end: the grey frame's noise followed over frames; above

@@ -79,6 +79,7 @@ constexpr Field<LeaderMomentsOptions> kSegmentFields[] = {
     {"window_pad_px", &LeaderMomentsOptions::window_pad_px, Closed(0, 100)},
     {"search_margin_m", &LeaderMomentsOptions::search_margin_m, kNonNegative},
     {"max_missed_frames", &LeaderMomentsOptions::max_missed_frames, Closed(0, 1000)},
+    {"compensate_gain", &LeaderMomentsOptions::compensate_gain},
 };
 constexpr Field<LeaderMomentsOptions> kIdentificationFields[] = {
     {"max_distance", &LeaderMomentsOptions::max_identify_distance, kPositive},

@@ -207,6 +207,44 @@ TEST(LeaderMomentsTest, DroppedFramesCoastThenTheTrackIsLost) {
   EXPECT_EQ(p->ProcessFrame(dropped, testing::Ego()).state, TrackState::kLost);
 }
 
+// The light brightens 2.5 times in one second (a cloud leaving the sun)
+// while the camera pans. The approximate median follows a grey level per
+// frame, the sky several, so without the gain compensation the model lags
+// behind the light and the silhouette, cut against it, loses its brighter
+// parts (15 % of its area here, a range 8 % long); divided by its gain the
+// frame keeps the model's light and the leader its area.
+TEST(LeaderMomentsTest, AGlobalLightChangeIsDividedOut) {
+  for (const bool compensate : {true, false}) {
+    LeaderMomentsOptions o = Options();
+    o.compensate_gain = compensate;
+    auto p = CreateLeaderMomentsPipeline(o, {}).value();
+    const LeaderScene scene;
+    int detections = 0;
+    double worst = 0, last = 0;
+    constexpr int kFrames = 60, kRampStart = 15, kRamp = 15;
+    for (int k = 0; k < kFrames; ++k) {
+      const double gain =
+          k < kRampStart ? 1.0 : std::min(2.5, 1.0 + 1.5 * (k - kRampStart) / kRamp);
+      cv::Mat image;
+      scene.Frame(cv::Point(k, 0), kCentre, 1.0).convertTo(image, CV_8U, gain);
+      p->ProcessFrame(testing::MakeFrame(image, FromSeconds(k / 15.0)), testing::Ego(),
+                      Vec3(kRange0, 0, 0));
+      if (k >= kRampStart && !p->last_detections().empty()) {
+        ++detections;
+        last = p->last_detections().front().area_px / LeaderScene::Area(1.0);
+        worst = std::max(worst, std::abs(last - 1.0));
+      }
+    }
+    EXPECT_TRUE(p->tracking()) << compensate;
+    EXPECT_GE(detections, kFrames - kRampStart - 3) << compensate;
+    if (compensate) {
+      EXPECT_LT(worst, 0.08);  // within 7 % in every frame of the ramp and after
+    } else {
+      EXPECT_LT(last, 0.9) << "the light change should leave the model behind";
+    }
+  }
+}
+
 TEST(LeaderMomentsTest, WithoutAPriorAMovingLeaderIsFoundByItsMotion) {
   auto p = CreateLeaderMomentsPipeline(Options(BgsubMethod::kFrameDifference), {}).value();
   const LeaderScene scene;

@@ -116,6 +116,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
 
  private:
   cv::Mat AdaptToNoise(const cv::Mat& grey);
+  cv::Mat CompensateGain(const cv::Mat& grey, const cv::Matx33d* H);
   // Tracking.
   std::optional<Blob> Track(const render::Frame& frame, const cv::Mat& grey, const cv::Matx33d* H,
                             StageClock& clock);
@@ -150,6 +151,7 @@ class MomentsPipeline final : public LeaderMomentsPipeline {
   std::unique_ptr<BackgroundSubtractor> subtractor_;
   std::unique_ptr<MeanShiftTracker> mean_shift_;
   NoiseTracker noise_;
+  double gain_ = 1.0;  // this frame's gain against the background model
   LeaderTracker tracker_;
   std::optional<Vec3> expected_;
   bool tracking_ = false;

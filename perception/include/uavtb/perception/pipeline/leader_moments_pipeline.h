@@ -98,6 +98,10 @@ struct LeaderMomentsOptions {
   // every side plus window_pad_px.
   double window_growth = 1.0;
   int window_pad_px = 6;
+  // Divide each frame by its global gain against the background model (the
+  // median ratio over well-exposed pixels) before the model sees it: global
+  // light changes then leave the background where it was. Host kernels only.
+  bool compensate_gain = true;
   // Acquisition window around the expected leader: its projected span plus
   // this many metres on every side (formation errors, gimbal lag).
   double search_margin_m = 4.0;
