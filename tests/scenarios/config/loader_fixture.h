@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -71,8 +72,12 @@ class LoaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    // A parameterised test's name holds a '/' ("Name/3"): one folder, not
+    // a folder in a folder that TearDown would leave behind.
+    std::string name = info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
     dir_ = fs::temp_directory_path() /
-           ("uavtb_loader_test_" + std::to_string(::getpid()) + "_" + info->name());
+           ("uavtb_loader_test_" + std::to_string(::getpid()) + "_" + name);
     data_ = dir_ / "data";
     fs::create_directories(data_ / "worlds");
     Write(dir_ / "world.xml", "<mujoco/>\n");
