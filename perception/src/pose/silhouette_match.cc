@@ -12,7 +12,7 @@ struct SilhouetteMatcher::View {
   PoseAngles angles;
   cv::Mat cells;                      // CV_8UC1, 0 / 1, cropped to the silhouette's box
   std::vector<int> col_sum, row_sum;  // prefix sums of cells per column / row (size + 1)
-  std::vector<int> col_top, row_left; // first set row of each column / column of each row
+  std::vector<int> col_top, row_left;  // first set row of each column / column of each row
   int total = 0;
 };
 
@@ -66,9 +66,9 @@ int CountAnd(const cv::Mat& q, const cv::Mat& v, int ox, int oy) {
   int n = 0;
   for (int r = r0; r < r1; ++r) {
     const uchar* a = q.ptr<uchar>(r);
-    const uchar* b = v.ptr<uchar>(r + oy) + ox;
+    const uchar* b = v.ptr<uchar>(r + oy);
     int row = 0;
-    for (int c = c0; c < c1; ++c) row += a[c] & b[c];
+    for (int c = c0; c < c1; ++c) row += a[c] & b[c + ox];
     n += row;
   }
   return n;

@@ -13,9 +13,12 @@
 //     range, or the table's reference range), on a grid of cell_px table
 //     pixels;
 //   - for each side s in {none, left, right, top, bottom}: aligned by the
-//     edges the occluder cannot have touched (entering from the left, it
-//     leaves the rightmost column and the top and bottom of what remains),
-//     the view cut at the observed mask's edge on side s;
+//     edge the occluder cannot have reached (entering from the left, it
+//     leaves the rightmost column) and, along it, by the median offset of
+//     the outline facing across (the top outline of what remains, robust to
+//     the few columns by the cut), the view cut at the observed mask's edge
+//     on side s; parts thinner than a cell are opened away first, the same
+//     way in views and masks;
 //   - scored by the intersection over union of the observed cells and the
 //     view's cells left after the cut,
 // the best (view, side) over a coarse pass at the aligned offset and a
