@@ -7,7 +7,8 @@ uavtb_add_test(scenario_loader_test
 uavtb_add_test(scheduler_test SOURCES run/scheduler_test.cc LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scenario_run_test SOURCES run/run_test.cc LIBS uavtb_scenarios LABELS scenario)
 uavtb_add_test(metrics_test SOURCES run/metrics_test.cc LIBS uavtb_scenarios LABELS unit)
-uavtb_add_test(png_test SOURCES output/png_test.cc LIBS uavtb_scenarios opencv_imgcodecs LABELS unit)
+uavtb_add_test(png_test SOURCES output/png_test.cc output/plot_test.cc
+  LIBS uavtb_scenarios opencv_imgcodecs opencv_imgproc LABELS unit)
 # The leader_moments pipeline in the closed loop: its keys, the shipped
 # topology, formation from the camera against the radio alone, and the turn
 # detection metric.

@@ -47,6 +47,21 @@ void PutText(cv::Mat& img, const std::string& s, cv::Point p, double scale, int 
 
 }  // namespace
 
+// Ticks of a logarithmic axis spanning log10 values [lo, hi]: 1, 2, 5 x 10^k
+// over up to three decades, the powers of ten alone beyond.
+std::vector<double> LogTicks(double lo, double hi) {
+  std::vector<double> ticks;
+  const bool dense = hi - lo <= 3;
+  for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m != 1.0 && !dense) continue;
+      const double v = m * std::pow(10.0, k);
+      if (std::log10(v) >= lo - 1e-9 && std::log10(v) <= hi + 1e-9) ticks.push_back(v);
+    }
+  }
+  return ticks;
+}
+
 std::vector<double> NiceTicks(double lo, double hi, int target) {
   const double raw = (hi - lo) / std::max(1, target);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
@@ -56,7 +71,10 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
     if (step >= raw) break;
   }
   std::vector<double> ticks;
-  for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) ticks.push_back(t);
+  // Multiples of the step (not a running sum, which drifts), from the first
+  // at or above lo (lo / step within rounding of an integer counts as it).
+  const double first = std::ceil(lo / step - 1e-9);
+  for (double k = first; k * step <= hi + step * 1e-9; k += 1) ticks.push_back(k * step);
   return ticks;
 }
 
@@ -65,17 +83,22 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
   const int left = 80, right = 20, top = 50, bottom = 60;
   const cv::Rect area(left, top, spec.width - left - right, spec.height - top - bottom);
 
+  // y as drawn: log10 on a logarithmic axis (values <= 0 are not drawn).
+  const auto fy = [&](double y) {
+    if (!spec.log_y) return y;
+    return y > 0 ? std::log10(y) : std::numeric_limits<double>::quiet_NaN();
+  };
   Range rx, ry;
   for (const auto& s : spec.series) {
     for (double v : s.x) rx.Add(v);
-    for (double v : s.y) ry.Add(v);
+    for (double v : s.y) ry.Add(fy(v));
   }
-  for (const auto& h : spec.hlines) ry.Add(h.first);
+  for (const auto& h : spec.hlines) ry.Add(fy(h.first));
   for (const auto& v : spec.vlines) rx.Add(v.x);
   for (const auto& b : spec.bands) {
     for (double v : b.x) rx.Add(v);
-    for (double v : b.lo) ry.Add(v);
-    for (double v : b.hi) ry.Add(v);
+    for (double v : b.lo) ry.Add(fy(v));
+    for (double v : b.hi) ry.Add(fy(v));
   }
   rx.Fix();
   ry.Fix();
@@ -89,28 +112,32 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
     rx.lo = cx - 0.5 * s * area.width, rx.hi = cx + 0.5 * s * area.width;
     ry.lo = cy - 0.5 * s * area.height, ry.hi = cy + 0.5 * s * area.height;
   }
-  auto to_px = [&](double x, double y) {
+  // y already as drawn (fy): the area's own coordinates.
+  auto to_px_drawn = [&](double x, double y) {
     return cv::Point2d(area.x + (x - rx.lo) / (rx.hi - rx.lo) * area.width,
                        area.y + area.height - (y - ry.lo) / (ry.hi - ry.lo) * area.height);
   };
+  auto to_px = [&](double x, double y) { return to_px_drawn(x, fy(y)); };
 
   for (const auto& shade : spec.shaded) {
-    const cv::Point2d a = to_px(std::max(shade.x0, rx.lo), ry.hi);
-    const cv::Point2d b = to_px(std::min(shade.x1, rx.hi), ry.lo);
+    const cv::Point2d a = to_px_drawn(std::max(shade.x0, rx.lo), ry.hi);
+    const cv::Point2d b = to_px_drawn(std::min(shade.x1, rx.hi), ry.lo);
     cv::rectangle(img, cv::Point(a), cv::Point(b), shade.color, cv::FILLED);
     if (!shade.label.empty()) PutText(img, shade.label, cv::Point(a) + cv::Point(4, 16), 0.4);
   }
-  const auto xt = NiceTicks(rx.lo, rx.hi), yt = NiceTicks(ry.lo, ry.hi);
+  const auto xt = NiceTicks(rx.lo, rx.hi);
+  const auto yt = spec.log_y ? LogTicks(ry.lo, ry.hi) : NiceTicks(ry.lo, ry.hi);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
   for (double t : xt) {
-    const cv::Point p(to_px(t, ry.lo));
+    const cv::Point p(to_px_drawn(t, ry.lo));
     cv::line(img, cv::Point(p.x, area.y), cv::Point(p.x, area.y + area.height), kGrid, 1);
     PutText(img, TickLabel(t, xstep), cv::Point(p.x, area.y + area.height + 8), 0.45, 1, 2);
   }
   for (double t : yt) {
     const cv::Point p(to_px(rx.lo, t));
     cv::line(img, cv::Point(area.x, p.y), cv::Point(area.x + area.width, p.y), kGrid, 1);
-    PutText(img, TickLabel(t, ystep), cv::Point(area.x - 6, p.y), 0.45, 2, 1);
+    // A logarithmic tick's label has the decimals its own decade needs.
+    PutText(img, TickLabel(t, spec.log_y ? t : ystep), cv::Point(area.x - 6, p.y), 0.45, 2, 1);
   }
   for (const auto& [y, label] : spec.hlines) {
     const cv::Point a(to_px(rx.lo, y)), b(to_px(rx.hi, y));
@@ -123,7 +150,7 @@ cv::Mat RenderPlot(const PlotSpec& spec) {
 
   for (size_t k = 0; k < spec.vlines.size(); ++k) {
     const auto& v = spec.vlines[k];
-    const cv::Point a(to_px(v.x, ry.hi)), b(to_px(v.x, ry.lo));
+    const cv::Point a(to_px_drawn(v.x, ry.hi)), b(to_px_drawn(v.x, ry.lo));
     for (int y = a.y; y < b.y; y += 12) {
       cv::line(img, cv::Point(a.x, y), cv::Point(a.x, std::min(y + 6, b.y)), v.color, 2);
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -174,6 +175,22 @@ Status WritePlot(const SweepSpec& spec, const SweepResult& r, int m, const fs::p
   }
   if (metric.max) plot.hlines.push_back({*metric.max, "max " + Number(*metric.max)});
   if (metric.min) plot.hlines.push_back({*metric.min, "min " + Number(*metric.min)});
+  // A metric that spans more than two decades, all of it positive (a
+  // formation error of 0.7 m held and of 150 m lost), on a log axis, so
+  // that the levels it holds at stay readable.
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  bool positive = true;
+  for (const scenarios::PlotBand& b : plot.bands) {
+    for (const std::vector<double>* v : {&b.lo, &b.hi}) {
+      for (double y : *v) {
+        if (!std::isfinite(y)) continue;
+        positive = positive && y > 0;
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
+    }
+  }
+  plot.log_y = positive && hi > 100 * lo;
   return scenarios::WritePlotPng(plot, file);
 }
 

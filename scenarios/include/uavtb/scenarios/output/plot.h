@@ -40,6 +40,7 @@ struct PlotSpec {
   std::string title, x_label, y_label;
   int width = 900, height = 600;
   bool equal_aspect = false;  // same metres per pixel on both axes (top-down maps)
+  bool log_y = false;         // a logarithmic y axis (values <= 0 are left out)
   std::vector<PlotSeries> series;
   std::vector<PlotBand> bands;
   std::vector<std::pair<double, std::string>> hlines;  // y value, label
@@ -58,5 +59,7 @@ Status WritePlotPng(const PlotSpec& spec, const std::filesystem::path& path);
 
 // Tick positions covering [lo, hi] with about `target` steps of 1, 2 or 5 x 10^k.
 std::vector<double> NiceTicks(double lo, double hi, int target = 6);
+// Tick values of a logarithmic axis whose log10 spans [lo, hi].
+std::vector<double> LogTicks(double lo, double hi);
 
 }  // namespace uavtb::scenarios
