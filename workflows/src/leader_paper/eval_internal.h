@@ -94,8 +94,7 @@ class EvalContext {
   EvalContext() = default;
   Status LoadIdentification(const LeaderEvalOptions& o);
   Status LoadPose(const LeaderEvalOptions& o);
-  Status LoadDm642();
-  Status LoadSilhouettes();
+  Status LoadViewMasks(bool dm642);
   cv::Mat Distort(const Query& q, const cv::Mat& image, const cv::Mat& segmentation) const;
   std::vector<double> Identify(const Query& q, const cv::Mat& image) const;
   std::vector<double> Pose(const Query& q, const cv::Mat& image) const;

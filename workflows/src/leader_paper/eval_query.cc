@@ -100,41 +100,35 @@ Status EvalContext::LoadPose(const LeaderEvalOptions& o) {
     }
     tables_.push_back(std::move(table).value());
   }
-  if (Status st = LoadSilhouettes(); !st.ok()) return st;
-  if (o.dm642) return LoadDm642();
-  return Status::Ok();
+  return LoadViewMasks(o.dm642);
 }
 
-// The views as masks, binarised as the tables' were, for the fused pose.
-Status EvalContext::LoadSilhouettes() {
+// One pass over the views' images, each binarised as the tables' were: the
+// masks of the fused pose's visible-part match and, with `dm642`, the ZM
+// table again, measured by the DM642 kernels themselves (as a table built
+// on the board).
+Status EvalContext::LoadViewMasks(bool dm642) {
   auto matcher = perception::SilhouetteMatcher::Create({});
   if (!matcher.ok()) return Status::Internal(matcher.status().message());
   silhouettes_ = std::move(matcher).value();
-  for (const ViewLabel& v : pose_labels_.views) {
-    const cv::Mat image = cv::imread((pose_dir_ / v.image).string(), cv::IMREAD_COLOR);
-    if (image.empty()) return Status::Error((pose_dir_ / v.image).string() + ": cannot read");
-    if (Status st = silhouettes_->Add(v.object, v.angles, ForegroundMask(image)); !st.ok()) {
-      return Status::Error((pose_dir_ / v.image).string() + ": " + st.message());
-    }
+  std::unique_ptr<perception::PoseTable> fixed;
+  if (dm642) {
+    perception::PoseTableOptions options = tables_.back()->options();
+    options.signature.vector.zernike.grid_size = DM642_ZERNIKE_GRID;
+    auto table = perception::CreateEmptyDm642PoseTable(options);
+    if (!table.ok()) return Status::Internal(table.status().message());
+    fixed = std::move(table).value();
   }
-  return Status::Ok();
-}
-
-// The ZM table again, from the same foregrounds as leader-db's, measured by
-// the DM642 kernels themselves (as a table built on the board).
-Status EvalContext::LoadDm642() {
-  perception::PoseTableOptions options = tables_.back()->options();
-  options.signature.vector.zernike.grid_size = DM642_ZERNIKE_GRID;
-  auto table = perception::CreateEmptyDm642PoseTable(options);
-  if (!table.ok()) return Status::Internal(table.status().message());
   for (const ViewLabel& v : pose_labels_.views) {
-    const cv::Mat image = cv::imread((pose_dir_ / v.image).string(), cv::IMREAD_COLOR);
-    if (image.empty()) return Status::Error((pose_dir_ / v.image).string() + ": cannot read");
-    if (Status st = table.value()->Add(v.object, v.angles, ForegroundMask(image)); !st.ok()) {
-      return Status::Error((pose_dir_ / v.image).string() + ": " + st.message());
-    }
+    const fs::path file = pose_dir_ / v.image;
+    const cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+    if (image.empty()) return Status::Error(file.string() + ": cannot read");
+    const cv::Mat fg = ForegroundMask(image);
+    Status st = silhouettes_->Add(v.object, v.angles, fg);
+    if (st.ok() && fixed) st = fixed->Add(v.object, v.angles, fg);
+    if (!st.ok()) return Status::Error(file.string() + ": " + st.message());
   }
-  dm642_table_ = std::move(table).value();
+  if (fixed) dm642_table_ = std::move(fixed);
   return Status::Ok();
 }
 

@@ -103,16 +103,22 @@ StatusOr<std::vector<Job>> FindJobs(const RegressOptions& o, int* skipped) {
   if (files.empty()) return Status::Error("no scenario files (*.yaml) under the given paths");
   std::vector<Job> jobs;
   std::map<std::string, fs::path> names;
+  // Two files of one name would write into one output folder.
+  const auto claim = [&](const std::string& name, const fs::path& f, const char* what) {
+    const auto [it, fresh] = names.emplace(name, f);
+    return fresh ? Status::Ok()
+                 : Status::Error(f.string() + ": " + what + " '" + name + "' is also used by " +
+                                 it->second.string() + " (their outputs would collide)");
+  };
+  const auto selected = [&](const std::vector<std::string>& tags) {
+    return !HasAny(tags, o.skip_tags) && (o.only_tags.empty() || HasAny(tags, o.only_tags));
+  };
   for (const fs::path& f : files) {
     if (IsSweepSpec(f)) {
       StatusOr<SweepSpec> spec = LoadSweepSpec(f);
       if (!spec.ok()) return spec.status();
-      if (auto [it, fresh] = names.emplace(spec->name, f); !fresh) {
-        return Status::Error(f.string() + ": name '" + spec->name + "' is also used by " +
-                             it->second.string() + " (their outputs would collide)");
-      }
-      if (HasAny(spec->tags, o.skip_tags) ||
-          (!o.only_tags.empty() && !HasAny(spec->tags, o.only_tags))) {
+      if (Status st = claim(spec->name, f, "name"); !st.ok()) return st;
+      if (!selected(spec->tags)) {
         ++*skipped;
         continue;
       }
@@ -121,11 +127,8 @@ StatusOr<std::vector<Job>> FindJobs(const RegressOptions& o, int* skipped) {
     }
     StatusOr<Scenario> s = LoadScenarioFile(f);
     if (!s.ok()) return s.status();
-    if (auto [it, fresh] = names.emplace(s->name, f); !fresh) {
-      return Status::Error(f.string() + ": scenario name '" + s->name + "' is also used by " +
-                           it->second.string() + " (their outputs would collide)");
-    }
-    if (HasAny(s->tags, o.skip_tags) || (!o.only_tags.empty() && !HasAny(s->tags, o.only_tags))) {
+    if (Status st = claim(s->name, f, "scenario name"); !st.ok()) return st;
+    if (!selected(s->tags)) {
       ++*skipped;
       continue;
     }
