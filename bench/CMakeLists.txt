@@ -45,3 +45,7 @@ target_compile_definitions(bench_leader_pipeline PRIVATE UAVTB_SOURCE_DIR="${UAV
 add_executable(bench_dm642 bench_dm642.cc)
 target_link_libraries(bench_dm642 PRIVATE uavtb_dm642 uavtb_dm642_host uavtb_perception
                                   opencv_imgproc benchmark::benchmark uavtb_warnings)
+
+add_executable(bench_landing bench_landing.cc)
+target_link_libraries(bench_landing PRIVATE uavtb_perception opencv_imgproc uavtb_test_support
+                                    benchmark::benchmark uavtb_warnings)

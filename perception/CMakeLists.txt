@@ -10,6 +10,10 @@ add_library(uavtb_perception
   src/identify/fused_identification.cc
   src/identify/moment_identifier.cc
   src/identify/moment_signature.cc
+  src/landing/landing_spot.cc
+  src/landing/obstacle_segmentation.cc
+  src/landing/running_gaussian.cc
+  src/landing/spot_selection.cc
   src/metrics/assignment.cc
   src/metrics/coco_eval.cc
   src/metrics/mot_file.cc
@@ -27,6 +31,7 @@ add_library(uavtb_perception
   src/pose/silhouette_match.cc
   src/segment/foreground.cc
   src/segment/noise.cc
+  src/stabilize/homography.cc
   src/stabilize/stabilizer.cc
   src/track/leader_tracker.cc
   src/track/mean_shift_tracker.cc)

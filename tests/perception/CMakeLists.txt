@@ -11,7 +11,12 @@ uavtb_add_test(moments_test
   LIBS uavtb_perception uavtb_test_support opencv_imgproc
   LABELS unit)
 # Ego-motion stabiliser and background subtraction.
-uavtb_add_test(stabilize_test SOURCES stabilize/stabilize_test.cc bgsub/bgsub_test.cc
+uavtb_add_test(stabilize_test SOURCES stabilize/stabilize_test.cc stabilize/homography_test.cc
+          bgsub/bgsub_test.cc
+  LIBS uavtb_perception uavtb_test_support opencv_imgproc LABELS unit)
+# The landing-spot pipeline's parts: running-Gaussian background, evidence,
+# Potts min cut, free-space distance map and spot, and the chain end to end.
+uavtb_add_test(landing_test SOURCES landing/landing_test.cc
   LIBS uavtb_perception uavtb_test_support opencv_imgproc LABELS unit)
 # Tracking metrics (CLEAR-MOT, identity metrics) against MOTChallenge data
 # with published values (tests/data/mot).

@@ -12,8 +12,11 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "uavtb/perception/stabilize/homography.h"
 
 namespace uavtb::perception {
 namespace {
@@ -42,8 +45,18 @@ class PyrLkStabilizer final : public Stabilizer {
     if (!Usable(grey)) return Invalid(EgoMotionFailure::kBadInput);
     if (has_prev_ && grey.size() != prev_.full_size) has_prev_ = false;
     Prepare(grey, curr_);
-    DetectCorners(curr_);
     EgoMotion m = has_prev_ ? Track(prev_, curr_) : Invalid(EgoMotionFailure::kNoPreviousFrame);
+    if (has_prev_) m.good_tracks = static_cast<int>(survivors_.size());
+    if (!opt_.keep_tracks || !has_prev_) {
+      Redetect(m);
+    } else {
+      // The surviving tracks go on; too few, or grown old, are replaced.
+      curr_.corners = survivors_;
+      if (++frames_since_detection_ >= opt_.redetect_every_frames ||
+          m.good_tracks < opt_.redetect_below_tracks) {
+        Redetect(m);
+      }
+    }
     std::swap(prev_, curr_);
     has_prev_ = true;
     return m;
@@ -61,7 +74,24 @@ class PyrLkStabilizer final : public Stabilizer {
 
   void Reset() override { has_prev_ = false; }
 
+  std::vector<cv::Point2f> Points() const override {
+    std::vector<cv::Point2f> out;
+    if (!has_prev_) return out;
+    const cv::Size small = prev_.pyramid[0].size();
+    const float sx = static_cast<float>(prev_.full_size.width) / static_cast<float>(small.width);
+    const float sy = static_cast<float>(prev_.full_size.height) / static_cast<float>(small.height);
+    out.reserve(prev_.corners.size());
+    for (const cv::Point2f& p : prev_.corners) out.push_back(ToFull(p, sx, sy));
+    return out;
+  }
+
  private:
+  void Redetect(EgoMotion& m) {
+    DetectCorners(curr_);
+    frames_since_detection_ = 0;
+    m.redetected = true;
+  }
+
   // CV_8UC1 and, once downscaled, larger than the LK window (smaller images
   // have nothing to track and would make the pyramid degenerate).
   bool Usable(const cv::Mat& grey) const {
@@ -93,13 +123,15 @@ class PyrLkStabilizer final : public Stabilizer {
     const float to_level0 = static_cast<float>(1 << level);
     cv::goodFeaturesToTrack(f.pyramid[2 * level], f.corners, opt_.max_corners, opt_.quality_level,
                             opt_.min_distance_px / (opt_.downscale * to_level0), cv::noArray(),
-                            opt_.corner_block_size, false);
+                            opt_.corner_block_size, opt_.corner_response == CornerResponse::kHarris,
+                            opt_.harris_k);
     std::transform(f.corners.begin(), f.corners.end(), f.corners.begin(),
                    [to_level0](const cv::Point2f& p) { return p * to_level0; });
   }
 
   EgoMotion Track(const TrackFrame& prev, const TrackFrame& curr) {
     EgoMotion m;
+    survivors_.clear();
     m.corners = static_cast<int>(prev.corners.size());
     if (m.corners < opt_.min_inliers) return Fail(m, EgoMotionFailure::kTooFewCorners);
 
@@ -109,15 +141,20 @@ class PyrLkStabilizer final : public Stabilizer {
                              window_, opt_.pyramid_levels, criteria);
     CollectTracks(prev, curr);
     m.tracks = static_cast<int>(src_full_.size());
+    for (int i : kept_) survivors_.push_back(tracked_[i]);
     if (m.tracks < opt_.min_inliers) return Fail(m, EgoMotionFailure::kTooFewTracks);
 
     const cv::Mat H = cv::findHomography(src_full_, dst_full_, cv::RANSAC,
                                          opt_.ransac_reproj_threshold_px, inlier_mask_);
     if (H.empty() || H.type() != CV_64F) return Fail(m, EgoMotionFailure::kNoHomography);
+    KeepInliers();
     m.inliers = cv::countNonZero(inlier_mask_);
     if (m.inliers < opt_.min_inliers) return Fail(m, EgoMotionFailure::kTooFewInliers);
 
-    cv::Matx33d h(H.ptr<double>());
+    std::optional<cv::Matx33d> refit = cv::Matx33d(H.ptr<double>());
+    if (opt_.fit != HomographyFit::kOpenCv) refit = RefitInliers();
+    if (!refit) return Fail(m, EgoMotionFailure::kNoHomography);
+    cv::Matx33d h = *refit;
     if (!std::isfinite(h(2, 2)) || std::abs(h(2, 2)) < 1e-12) {
       return Fail(m, EgoMotionFailure::kImplausible);
     }
@@ -137,26 +174,54 @@ class PyrLkStabilizer final : public Stabilizer {
     return m;
   }
 
-  // Tracks LK kept that end inside the frame, in full-resolution pixels. An
-  // INTER_AREA pixel j of a frame shrunk by s covers full-resolution pixels
-  // [s j, s j + s), so its centre is at s (j + 0.5) - 0.5.
+  // Only the inliers are tracked on: the rest are movers or LK's mistakes.
+  void KeepInliers() {
+    survivors_.clear();
+    for (std::size_t j = 0; j < kept_.size(); ++j) {
+      if (inlier_mask_.at<uchar>(static_cast<int>(j))) survivors_.push_back(tracked_[kept_[j]]);
+    }
+  }
+
+  // The normalised DLT on the RANSAC inliers, refined by Levenberg-Marquardt
+  // for HomographyFit::kDltLm.
+  std::optional<cv::Matx33d> RefitInliers() {
+    inlier_src_.clear();
+    inlier_dst_.clear();
+    for (std::size_t j = 0; j < src_full_.size(); ++j) {
+      if (!inlier_mask_.at<uchar>(static_cast<int>(j))) continue;
+      inlier_src_.emplace_back(src_full_[j].x, src_full_[j].y);
+      inlier_dst_.emplace_back(dst_full_[j].x, dst_full_[j].y);
+    }
+    std::optional<cv::Matx33d> h = NormalizedDlt(inlier_src_, inlier_dst_);
+    if (h && opt_.fit == HomographyFit::kDltLm)
+      h = RefineHomographyLm(*h, inlier_src_, inlier_dst_);
+    return h;
+  }
+
+  // An INTER_AREA pixel j of a frame shrunk by s covers full-resolution
+  // pixels [s j, s j + s), so its centre is at s (j + 0.5) - 0.5.
+  static cv::Point2f ToFull(const cv::Point2f& p, float sx, float sy) {
+    return {sx * (p.x + 0.5f) - 0.5f, sy * (p.y + 0.5f) - 0.5f};
+  }
+
+  // Tracks LK kept that end inside the frame, in full-resolution pixels.
   void CollectTracks(const TrackFrame& prev, const TrackFrame& curr) {
     const cv::Size small = prev.pyramid[0].size();
     const float sx = static_cast<float>(prev.full_size.width) / static_cast<float>(small.width);
     const float sy = static_cast<float>(prev.full_size.height) / static_cast<float>(small.height);
-    const auto to_full = [sx, sy](const cv::Point2f& p) {
-      return cv::Point2f(sx * (p.x + 0.5f) - 0.5f, sy * (p.y + 0.5f) - 0.5f);
-    };
+    const auto to_full = [sx, sy](const cv::Point2f& p) { return ToFull(p, sx, sy); };
     const cv::Rect2f inside(0.f, 0.f, static_cast<float>(curr.full_size.width - 1),
                             static_cast<float>(curr.full_size.height - 1));
     src_full_.clear();
     dst_full_.clear();
+    kept_.clear();
     for (std::size_t i = 0; i < tracked_.size(); ++i) {
       if (!status_[i]) continue;
       const cv::Point2f q = to_full(tracked_[i]);
       if (!std::isfinite(q.x) || !std::isfinite(q.y) || !inside.contains(q)) continue;
       src_full_.push_back(to_full(prev.corners[i]));
       dst_full_.push_back(q);
+      kept_.push_back(static_cast<int>(i));
     }
   }
 
@@ -189,7 +254,10 @@ class PyrLkStabilizer final : public Stabilizer {
   bool has_prev_ = false;
   TrackFrame prev_, curr_, scratch_prev_, scratch_curr_;
   // Buffers reused across frames.
-  std::vector<cv::Point2f> tracked_, src_full_, dst_full_;
+  std::vector<cv::Point2f> tracked_, src_full_, dst_full_, survivors_;
+  std::vector<cv::Point2d> inlier_src_, inlier_dst_;
+  std::vector<int> kept_;  // index into tracked_ of each src_full_ entry
+  int frames_since_detection_ = 0;
   std::vector<uchar> status_;
   std::vector<float> error_;
   cv::Mat inlier_mask_;
@@ -204,6 +272,22 @@ Status Range(const char* name, double value, double lo, double hi) {
 }
 
 }  // namespace
+
+const char* CornerResponseName(CornerResponse response) {
+  return response == CornerResponse::kHarris ? "harris" : "shi_tomasi";
+}
+
+const char* HomographyFitName(HomographyFit fit) {
+  switch (fit) {
+    case HomographyFit::kOpenCv:
+      return "opencv";
+    case HomographyFit::kDlt:
+      return "dlt";
+    case HomographyFit::kDltLm:
+      return "dlt_lm";
+  }
+  return "opencv";
+}
 
 const char* EgoMotionFailureName(EgoMotionFailure failure) {
   switch (failure) {
@@ -245,6 +329,9 @@ Status StabilizerOptions::Validate() const {
       {"ransac_reproj_threshold_px", ransac_reproj_threshold_px, 1e-3, 100},
       {"min_inliers", static_cast<double>(min_inliers), 4, 10000},
       {"max_area_change", max_area_change, 1, 100},
+      {"harris_k", harris_k, 1e-4, 0.25},
+      {"redetect_below_tracks", static_cast<double>(redetect_below_tracks), 0, 10000},
+      {"redetect_every_frames", static_cast<double>(redetect_every_frames), 1, 100000},
   };
   for (const auto& c : checks) {
     if (Status s = Range(c.name, c.value, c.lo, c.hi); !s.ok()) return s;

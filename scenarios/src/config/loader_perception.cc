@@ -34,6 +34,10 @@ constexpr Field<StabilizerOptions> kStabilizerFields[] = {
     {"ransac_reproj_threshold_px", &StabilizerOptions::ransac_reproj_threshold_px, kPositive},
     {"min_inliers", &StabilizerOptions::min_inliers, Closed(4, 100000)},
     {"max_area_change", &StabilizerOptions::max_area_change, kPositive},
+    {"harris_k", &StabilizerOptions::harris_k, kPositive},
+    {"keep_tracks", &StabilizerOptions::keep_tracks},
+    {"redetect_below_tracks", &StabilizerOptions::redetect_below_tracks, Closed(0, 10000)},
+    {"redetect_every_frames", &StabilizerOptions::redetect_every_frames, Closed(1, 100000)},
 };
 
 using perception::FrameDifferenceOptions;
@@ -198,6 +202,26 @@ void ReadDb(const Map& m, const fs::path& base_dir, LeaderMomentsConfig& out) {
 
 }  // namespace
 
+void ReadStabilizer(const Map& parent, std::string_view key, perception::StabilizerOptions& out) {
+  const std::optional<Value> block = parent.Get(key);
+  if (!block) return;
+  Keys keys = {"corner_response", "fit"};
+  for (const auto& f : kStabilizerFields) keys.push_back(f.key);
+  const std::optional<Map> m = Map::Open(*block, keys);
+  if (!m) return;
+  ReadFieldValues(*m, std::span<const Field<StabilizerOptions>>(kStabilizerFields), out);
+  std::string response = perception::CornerResponseName(out.corner_response);
+  m->ReadChoice("corner_response", response, {"shi_tomasi", "harris"}, "corner response");
+  out.corner_response = response == "harris" ? perception::CornerResponse::kHarris
+                                             : perception::CornerResponse::kShiTomasi;
+  std::string fit = perception::HomographyFitName(out.fit);
+  m->ReadChoice("fit", fit, {"opencv", "dlt", "dlt_lm"}, "homography fit");
+  out.fit = fit == "dlt"      ? perception::HomographyFit::kDlt
+            : fit == "dlt_lm" ? perception::HomographyFit::kDltLm
+                              : perception::HomographyFit::kOpenCv;
+  Check(parent, std::string(key), out.Validate());
+}
+
 namespace {
 
 // `arithmetic`, `latency` and `dm642_model`, and what the dm642 kernels can
@@ -296,8 +320,7 @@ void ReadLeaderMoments(const Map& m, const fs::path& base_dir, LeaderMomentsConf
   m.Read("db_range_m", out.db_range_m, kNonNegative);
   m.Read("db_fx_px", o.table_fx_px, kNonNegative);
 
-  ReadFields(m, "stabilizer", kStabilizerFields, o.stabilizer);
-  Check(m, "stabilizer", o.stabilizer.Validate());
+  ReadStabilizer(m, "stabilizer", o.stabilizer);
   ReadFields(m, "frame_difference", kFrameDifferenceFields, o.frame_difference);
   Check(m, "frame_difference", o.frame_difference.Validate());
   ReadFields(m, "approx_median", kApproxMedianFields, o.approx_median);

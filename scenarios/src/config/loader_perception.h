@@ -24,6 +24,12 @@ const yaml_reader::Keys& ColorBlobKeys();
 void ReadLeaderMoments(const yaml_reader::Map& m, const std::filesystem::path& base_dir,
                        LeaderMomentsConfig& out);
 
+// Block `key` of `parent` (if given) into a stabiliser's options: the
+// StabilizerOptions fields by name, `corner_response: shi_tomasi | harris`
+// and `fit: opencv | dlt | dlt_lm`; the result must pass Validate().
+void ReadStabilizer(const yaml_reader::Map& parent, std::string_view key,
+                    perception::StabilizerOptions& out);
+
 // `source`, `radio` and `gimbal` of controller `m` (`leader` and `camera`
 // are the loader's, since they name vehicles and cameras).
 void ReadLeaderLink(const yaml_reader::Map& m, ControllerConfig& out);

@@ -71,19 +71,22 @@ TEST_P(KnownMotionTest, EstimateMapsPointsWithinAThirdOfAPixel) {
   const cv::Mat prev = FrameThrough(texture, H_prev_ref);
   const cv::Mat curr = FrameThrough(texture, GetParam().H_curr_prev * H_prev_ref);
   for (int downscale : {2, 1}) {
-    StabilizerOptions opt;
-    opt.downscale = downscale;
-    ASSERT_TRUE(opt.Validate().ok());
-    const EgoMotion m = CreateStabilizer(opt)->Estimate(prev, curr);
-    ASSERT_TRUE(m.valid) << GetParam().name << ": " << EgoMotionFailureName(m.failure);
-    EXPECT_EQ(m.failure, EgoMotionFailure::kNone);
-    EXPECT_LT(MaxTransferGapPx(m.H_curr_prev, GetParam().H_curr_prev), 0.3)
-        << GetParam().name << ", downscale " << downscale;
-    EXPECT_NEAR(m.H_curr_prev(2, 2), 1.0, 1e-12);
-    EXPECT_GE(m.inliers, opt.min_inliers);
-    EXPECT_LE(m.inliers, m.tracks);
-    EXPECT_LE(m.tracks, m.corners);
-    EXPECT_LT(m.rms_px, 0.5);
+    for (HomographyFit fit : {HomographyFit::kOpenCv, HomographyFit::kDlt, HomographyFit::kDltLm}) {
+      StabilizerOptions opt;
+      opt.downscale = downscale;
+      opt.fit = fit;
+      ASSERT_TRUE(opt.Validate().ok());
+      const EgoMotion m = CreateStabilizer(opt)->Estimate(prev, curr);
+      ASSERT_TRUE(m.valid) << GetParam().name << ": " << EgoMotionFailureName(m.failure);
+      EXPECT_EQ(m.failure, EgoMotionFailure::kNone);
+      EXPECT_LT(MaxTransferGapPx(m.H_curr_prev, GetParam().H_curr_prev), 0.3)
+          << GetParam().name << ", downscale " << downscale << ", fit " << HomographyFitName(fit);
+      EXPECT_NEAR(m.H_curr_prev(2, 2), 1.0, 1e-12);
+      EXPECT_GE(m.inliers, opt.min_inliers);
+      EXPECT_LE(m.inliers, m.tracks);
+      EXPECT_LE(m.tracks, m.corners);
+      EXPECT_LT(m.rms_px, 0.5);
+    }
   }
 }
 
@@ -132,6 +135,100 @@ TEST(StabilizerTest, UpdateTracksAFrameSequence) {
     ASSERT_TRUE(m.valid) << "frame " << i + 1 << ": " << EgoMotionFailureName(m.failure);
     EXPECT_LT(MaxTransferGapPx(m.H_curr_prev, step), 0.3) << "frame " << i + 1;
   }
+}
+
+// The landing paper's tracking (Eendebak et al., SPIE 8741): Harris corners,
+// the 150 strongest at least 40 px apart, tracks kept and re-detected below
+// 100 good ones or every 20 frames, the inliers refitted by the DLT. "The
+// strongest" has no relative floor: quality_level only drops the flat.
+StabilizerOptions LandingTracking() {
+  StabilizerOptions opt;
+  opt.quality_level = 1e-4;
+  opt.corner_response = CornerResponse::kHarris;
+  opt.harris_k = 0.04;
+  opt.max_corners = 150;
+  opt.min_distance_px = 40;
+  opt.keep_tracks = true;
+  opt.redetect_below_tracks = 100;
+  opt.redetect_every_frames = 20;
+  opt.fit = HomographyFit::kDlt;
+  return opt;
+}
+
+TEST(StabilizerTest, HarrisCornersAreAtMost150AndAtLeast40PxApart) {
+  const StabilizerOptions opt = LandingTracking();
+  ASSERT_TRUE(opt.Validate().ok());
+  for (int downscale : {1, 2}) {
+    StabilizerOptions o = opt;
+    o.downscale = downscale;
+    auto stabilizer = CreateStabilizer(o);
+    stabilizer->Update(FrameThrough(AerialTexture(13), cv::Matx33d::eye()));
+    const std::vector<cv::Point2f> points = stabilizer->Points();
+    EXPECT_LE(points.size(), 150u);
+    EXPECT_GT(points.size(), 100u) << "a textured frame holds more than the re-detection count";
+    double closest = 1e9;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for (std::size_t j = i + 1; j < points.size(); ++j) {
+        closest = std::min<double>(closest, cv::norm(points[i] - points[j]));
+      }
+    }
+    EXPECT_GE(closest, 40.0 - 1e-3) << "downscale " << downscale;
+  }
+}
+
+TEST(StabilizerTest, KeptTracksAreRedetectedEveryTwentyFrames) {
+  // A slow drift keeps every track good: the corners are re-detected at
+  // frames 20 and 40 and nowhere else, and the kept tracks follow the scene.
+  const cv::Mat texture = AerialTexture(17);
+  auto stabilizer = CreateStabilizer(LandingTracking());
+  cv::Matx33d H_frame_ref = cv::Matx33d::eye();
+  EXPECT_TRUE(stabilizer->Update(FrameThrough(texture, H_frame_ref)).redetected);
+  for (int frame = 1; frame <= 45; ++frame) {
+    const cv::Matx33d step = Translation(0.6, -0.3);
+    H_frame_ref = step * H_frame_ref;
+    const std::vector<cv::Point2f> before = stabilizer->Points();
+    const EgoMotion m = stabilizer->Update(FrameThrough(texture, H_frame_ref));
+    ASSERT_TRUE(m.valid) << frame << ": " << EgoMotionFailureName(m.failure);
+    EXPECT_GE(m.good_tracks, 100) << frame;
+    EXPECT_EQ(m.redetected, frame % 20 == 0) << frame;
+    EXPECT_LT(MaxTransferGapPx(m.H_curr_prev, step), 0.3) << frame;
+    if (!m.redetected) {
+      // The points carried on are the ones before, moved with the scene.
+      const std::vector<cv::Point2f> after = stabilizer->Points();
+      ASSERT_LE(after.size(), before.size());
+      EXPECT_EQ(static_cast<int>(after.size()), m.good_tracks);
+    }
+  }
+}
+
+TEST(StabilizerTest, KeptTracksAreRedetectedWhenFewerThan100Survive) {
+  // From frame 3 on a growing band of the frame goes flat (the view slides
+  // onto a textureless roof): tracks there are lost, and the corners are
+  // re-detected exactly at the frames where fewer than 100 survive (or 20
+  // frames after the last detection).
+  const cv::Mat texture = AerialTexture(19);
+  auto stabilizer = CreateStabilizer(LandingTracking());
+  cv::Matx33d H_frame_ref = cv::Matx33d::eye();
+  stabilizer->Update(FrameThrough(texture, H_frame_ref));
+  int since_detection = 0, by_count = 0;
+  for (int frame = 1; frame <= 30; ++frame) {
+    H_frame_ref = Translation(0.5, 0.4) * H_frame_ref;
+    cv::Mat image = FrameThrough(texture, H_frame_ref);
+    if (frame >= 3) {
+      const int band = std::min(kFrameWidth - 200, 90 * (frame - 2));
+      image(cv::Rect(0, 0, band, kFrameHeight)).setTo(128);
+    }
+    const EgoMotion m = stabilizer->Update(image);
+    ++since_detection;
+    const bool expected = m.good_tracks < 100 || since_detection == 20;
+    EXPECT_EQ(m.redetected, expected)
+        << "frame " << frame << ", " << m.good_tracks << " good tracks";
+    if (m.redetected) {
+      by_count += since_detection < 20;
+      since_detection = 0;
+    }
+  }
+  EXPECT_GE(by_count, 2) << "the band must force re-detections by count";
 }
 
 TEST(StabilizerTest, TexturelessFrameIsInvalid) {

@@ -270,5 +270,44 @@ TEST_F(LoaderTest, FirstErrorWins) {
   EXPECT_EQ(Error(text), "s.yaml:2: key 'duration': duration must be > 0, got -1");
 }
 
+TEST_F(LoaderTest, StabilizerVariantsAreReadByName) {
+  const StatusOr<Scenario> s =
+      Load(Valid("      target: leader\n",
+                 "      target: leader\n      pipeline: leader_moments\n      identify: none\n     "
+                 " pose: none\n"
+                 "      stabilizer: {corner_response: harris, harris_k: 0.05, fit: dlt_lm, "
+                 "keep_tracks: true,\n"
+                 "                   redetect_below_tracks: 80, redetect_every_frames: 10}\n"));
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  const perception::StabilizerOptions& o =
+      s.value().cameras[0].perception->leader_moments.options.stabilizer;
+  EXPECT_EQ(o.corner_response, perception::CornerResponse::kHarris);
+  EXPECT_EQ(o.harris_k, 0.05);
+  EXPECT_EQ(o.fit, perception::HomographyFit::kDltLm);
+  EXPECT_TRUE(o.keep_tracks);
+  EXPECT_EQ(o.redetect_below_tracks, 80);
+  EXPECT_EQ(o.redetect_every_frames, 10);
+}
+
+TEST_F(LoaderTest, BadStabilizerVariantsNameTheirKey) {
+  const std::string head =
+      "      target: leader\n      pipeline: leader_moments\n      identify: none\n      pose: "
+      "none\n";
+  const std::string fit =
+      Error(Valid("      target: leader\n", head + "      stabilizer: {fit: svd}\n"));
+  EXPECT_EQ(fit.rfind("s.yaml:24: key 'cameras[0].perception.stabilizer.fit': ", 0), 0u) << fit;
+  const std::string response =
+      Error(Valid("      target: leader\n", head + "      stabilizer: {corner_response: fast}\n"));
+  EXPECT_EQ(
+      response.rfind("s.yaml:24: key 'cameras[0].perception.stabilizer.corner_response': ", 0), 0u)
+      << response;
+  const std::string k =
+      Error(Valid("      target: leader\n", head + "      stabilizer: {harris_k: 0.5}\n"));
+  EXPECT_EQ(k,
+            "s.yaml:24: key 'cameras[0].perception.stabilizer': stabilizer: harris_k must be in "
+            "[0.0001, 0.25], got 0.5")
+      << k;
+}
+
 }  // namespace
 }  // namespace uavtb::scenarios

@@ -9,6 +9,14 @@
 // subtractors (bgsub/) to warp their models into the current frame, and by
 // the landing and UAV-to-UAV pipelines.
 //
+// Options select the variants the landing pipeline needs (Eendebak, van
+// Eekeren and den Hollander, "Landing spot selection for UAV emergency
+// landing", SPIE 8741): Harris corners (Harris & Stephens 1988) instead of
+// Shi-Tomasi's; KLT tracks kept from frame to frame and re-detected when
+// too few survive or they grow old, instead of fresh corners in every
+// frame; and the RANSAC inliers refitted by the hand-written normalised DLT,
+// optionally refined by Levenberg-Marquardt (stabilize/homography.h).
+//
 // Pixel convention: the camera's (CameraModel's) pixel coordinates at full
 // resolution, (0, 0) the centre of the top-left pixel. H_curr_prev maps a
 // point x_prev of the previous frame, in homogeneous coordinates, to the same
@@ -30,6 +38,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "uavtb/core/status.h"
 
@@ -38,6 +47,17 @@ namespace uavtb::perception {
 // Defaults are for 640 x 480 aerial frames at 10-30 Hz: a few hundred corners
 // on a half-resolution image keep the whole estimate under a millisecond on
 // one core while leaving ~50x more inliers than a homography needs.
+// Corner response: Shi-Tomasi's smaller eigenvalue, or Harris and Stephens'
+// det(M) - k tr(M)^2 (goodFeaturesToTrack's useHarrisDetector).
+enum class CornerResponse { kShiTomasi, kHarris };
+const char* CornerResponseName(CornerResponse response);  // "shi_tomasi", "harris"
+
+// The homography over the RANSAC inliers: OpenCV's own (findHomography's
+// Levenberg-Marquardt refinement), the normalised DLT on the inliers, or the
+// DLT refined by Levenberg-Marquardt on the transfer error.
+enum class HomographyFit { kOpenCv, kDlt, kDltLm };
+const char* HomographyFitName(HomographyFit fit);  // "opencv", "dlt", "dlt_lm"
+
 struct StabilizerOptions {
   // Corners are found and tracked on the frame shrunk by this integer factor
   // (cv::resize INTER_AREA); the homography is still expressed in full-
@@ -81,6 +101,18 @@ struct StabilizerOptions {
   // consecutive frames and is rejected.
   double max_area_change = 2.0;
 
+  CornerResponse corner_response = CornerResponse::kShiTomasi;
+  double harris_k = 0.04;  // Harris' k (OpenCV's default, the landing paper's)
+  // false: the previous frame's own corners are tracked into every frame.
+  // true: the tracks (LK-followed RANSAC inliers) are carried on from frame
+  // to frame and the corners re-detected in the current frame when fewer
+  // than redetect_below_tracks survive or redetect_every_frames frames
+  // after the last detection (the landing paper: 100 and 20).
+  bool keep_tracks = false;
+  int redetect_below_tracks = 100;
+  int redetect_every_frames = 20;
+  HomographyFit fit = HomographyFit::kOpenCv;
+
   Status Validate() const;
 };
 
@@ -106,6 +138,13 @@ struct EgoMotion {
   int tracks = 0;     // corners Lucas-Kanade followed into the current frame
   int inliers = 0;    // tracks within ransac_reproj_threshold_px of H
   double rms_px = 0;  // inliers' RMS transfer error under H, full-res pixels
+  // Tracks that survived into this frame: the inliers (all tracks when no
+  // homography was found). With keep_tracks they go on to the next frame
+  // unless a re-detection replaces them.
+  int good_tracks = 0;
+  // The next frame is tracked from corners detected in this one (always
+  // true with keep_tracks false; with it, at a re-detection).
+  bool redetected = false;
 };
 
 class Stabilizer {
@@ -123,6 +162,11 @@ class Stabilizer {
   virtual EgoMotion Estimate(const cv::Mat& grey_prev, const cv::Mat& grey_curr) = 0;
   // Forgets the previous frame: the next Update returns kNoPreviousFrame.
   virtual void Reset() = 0;
+  // The points the next Update tracks from, in the last frame Update took,
+  // full-resolution pixels: the corners detected in it or the tracks carried
+  // on (for drawing the tracks, counting corners on an object). Empty before
+  // the first frame and after Reset().
+  virtual std::vector<cv::Point2f> Points() const = 0;
 };
 
 // The options must have passed Validate().

@@ -1,0 +1,95 @@
+// Emergency landing-spot selection from a hovering UAV's camera: the method
+// of Eendebak, van Eekeren and den Hollander, "Landing spot selection for
+// UAV emergency landing", Proc. SPIE 8741 (2013): the largest disc below
+// the vehicle free of people and 3-D structure. Per frame:
+//
+//  1. stabilise: Harris corners, KLT tracks kept across frames, RANSAC and
+//     the normalised DLT (stabilize/stabilizer.h, LandingStabilizerOptions);
+//  2. background: the running Gaussian warped by the homography
+//     (landing/running_gaussian.h);
+//  3. evidence X = |D| s(Sigma) (landing/obstacle_segmentation.h);
+//  4. segmentation: a Potts min cut on X at a quarter of the frame;
+//  5. selection: the distance map of free space averaged over the last 10
+//     frames, the best spot near the centre (landing/spot_selection.h);
+//     accepted when its clearance D-bar h / f is at least r_req (3 m), h the
+//     height above the ground from the vehicle's navigation estimate.
+//
+// docs/landing.md tabulates every constant with its source.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "uavtb/core/status.h"
+#include "uavtb/core/types.h"
+#include "uavtb/perception/landing/obstacle_segmentation.h"
+#include "uavtb/perception/landing/running_gaussian.h"
+#include "uavtb/perception/landing/spot_selection.h"
+#include "uavtb/perception/stabilize/stabilizer.h"
+#include "uavtb/render/frame.h"
+
+namespace uavtb::perception {
+
+// The paper's tracking: Harris (k = 0.04) corners, the 150 strongest at
+// least 40 px apart, tracks kept and re-detected below 100 good tracks or
+// every 20 frames, the inliers refitted by the normalised DLT. "The
+// strongest" sets no relative floor: quality_level 1e-4 only drops flat
+// ground. The rest as the stabiliser's defaults.
+StabilizerOptions LandingStabilizerOptions();
+
+struct LandingSpotOptions {
+  StabilizerOptions stabilizer = LandingStabilizerOptions();
+  RunningGaussianOptions background;
+  ObstacleEvidenceOptions evidence;
+  ObstacleCutOptions cut;
+  SpotSelectionOptions selection;
+  double required_radius_m = 3.0;  // r_req, the paper's
+  double ground_height_m = 0.0;    // the ground's z (world) below the vehicle
+  // c: the image centre, or the nadir (where the navigation attitude says
+  // straight down meets the image; the centre when it lies outside).
+  bool centre_at_nadir = false;
+  Status Validate() const;
+};
+
+enum class LandingStage { kGrey, kStabilize, kBackground, kEvidence, kCut, kSelect };
+inline constexpr int kLandingStageCount = 6;
+const char* LandingStageName(LandingStage stage);
+
+struct LandingSpot {
+  Tick stamp = 0;
+  bool found = false;     // some free ground in view
+  bool accepted = false;  // clearance_m >= required_radius_m
+  cv::Point2d spot_px;    // frame pixels
+  double clearance_px = 0;
+  double clearance_m = 0;  // clearance_px h / f
+  // The spot's ground point (world): the camera ray through it meeting the
+  // ground plane, from the navigation estimate; unset when the ray misses.
+  std::optional<Vec3> ground_world;
+  cv::Mat obstacle_mask;  // CV_8UC1 on the cut's grid, 255 = obstacle
+  cv::Mat mean_distance;  // D-bar, CV_32FC1, grid pixels
+  EgoMotion motion;
+};
+
+class LandingSpotFinder {
+ public:
+  explicit LandingSpotFinder(const LandingSpotOptions& options);
+  // One frame (CV_8UC3 or CV_8UC1) and the vehicle's navigation estimate at
+  // its stamp. An invalid frame gives found = false and leaves the models
+  // alone; a frame the stabiliser cannot register restarts them.
+  LandingSpot Process(const render::Frame& frame, const VehicleState& navigation);
+  void Reset();
+  // Milliseconds per stage of the last Process call.
+  const std::array<double, kLandingStageCount>& stage_ms() const { return stage_ms_; }
+  const Stabilizer& stabilizer() const { return *stabilizer_; }
+
+ private:
+  LandingSpotOptions opt_;
+  std::unique_ptr<Stabilizer> stabilizer_;
+  RunningGaussianBackground background_;
+  SpotSelector selector_;
+  std::array<double, kLandingStageCount> stage_ms_{};
+  cv::Mat grey_;
+};
+
+}  // namespace uavtb::perception

@@ -1,0 +1,163 @@
+// The landing-spot pipeline composed from its stages (landing/landing_spot.h).
+#include "uavtb/perception/landing/landing_spot.h"
+
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "uavtb/perception/track/camera_pose.h"
+
+namespace uavtb::perception {
+namespace {
+
+class Laps {
+ public:
+  explicit Laps(std::array<double, kLandingStageCount>& ms) : ms_(ms), t_(Clock::now()) {
+    ms_.fill(0);
+  }
+  void Lap(LandingStage stage) {
+    const auto now = Clock::now();
+    ms_[static_cast<int>(stage)] += std::chrono::duration<double, std::milli>(now - t_).count();
+    t_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::array<double, kLandingStageCount>& ms_;
+  Clock::time_point t_;
+};
+
+// The camera ray through pixel uv meeting the plane z = ground (world).
+std::optional<Vec3> GroundPoint(const render::CameraModel& camera, const VehicleState& nav,
+                                const cv::Point2d& uv, double ground_z) {
+  const CameraPose pose = CameraPoseOf(camera, nav);
+  const Vec3 ray_world = pose.R_world_cam * camera.Unproject(Vec2(uv.x, uv.y), 1.0);
+  if (!(ray_world.z() < -1e-9)) return std::nullopt;  // level or upward: never meets it
+  const double t = (ground_z - pose.p_world_cam.z()) / ray_world.z();
+  if (!(t > 0)) return std::nullopt;
+  return pose.p_world_cam + t * ray_world;
+}
+
+// Where straight down from the camera meets the image, if it does.
+std::optional<cv::Point2d> Nadir(const render::CameraModel& camera, const VehicleState& nav) {
+  const CameraPose pose = CameraPoseOf(camera, nav);
+  const Vec3 down_cam = pose.R_world_cam.transpose() * Vec3(0, 0, -1);
+  if (!(down_cam.z() > 1e-6)) return std::nullopt;
+  const std::optional<Vec2> uv = camera.Project(down_cam);
+  if (!uv || uv->x() < 0 || uv->y() < 0 || uv->x() > camera.width() - 1 ||
+      uv->y() > camera.height() - 1) {
+    return std::nullopt;
+  }
+  return cv::Point2d(uv->x(), uv->y());
+}
+
+}  // namespace
+
+StabilizerOptions LandingStabilizerOptions() {
+  StabilizerOptions o;
+  o.corner_response = CornerResponse::kHarris;
+  o.harris_k = 0.04;
+  o.max_corners = 150;
+  o.min_distance_px = 40;
+  o.quality_level = 1e-4;
+  o.keep_tracks = true;
+  o.redetect_below_tracks = 100;
+  o.redetect_every_frames = 20;
+  o.fit = HomographyFit::kDlt;
+  return o;
+}
+
+const char* LandingStageName(LandingStage stage) {
+  switch (stage) {
+    case LandingStage::kGrey:
+      return "grey";
+    case LandingStage::kStabilize:
+      return "stabilize";
+    case LandingStage::kBackground:
+      return "background";
+    case LandingStage::kEvidence:
+      return "evidence";
+    case LandingStage::kCut:
+      return "cut";
+    case LandingStage::kSelect:
+      return "select";
+  }
+  return "unknown";
+}
+
+Status LandingSpotOptions::Validate() const {
+  if (Status s = stabilizer.Validate(); !s.ok()) return s;
+  if (Status s = background.Validate(); !s.ok()) return s;
+  if (Status s = evidence.Validate(); !s.ok()) return s;
+  if (Status s = cut.Validate(); !s.ok()) return s;
+  if (Status s = selection.Validate(); !s.ok()) return s;
+  if (!(required_radius_m > 0) || !std::isfinite(required_radius_m)) {
+    return Status::Error("landing_spot: required_radius_m must be > 0, got " +
+                         FormatNumber(required_radius_m));
+  }
+  if (!std::isfinite(ground_height_m)) {
+    return Status::Error("landing_spot: ground_height_m must be finite");
+  }
+  return Status::Ok();
+}
+
+LandingSpotFinder::LandingSpotFinder(const LandingSpotOptions& options)
+    : opt_(options),
+      stabilizer_(CreateStabilizer(options.stabilizer)),
+      background_(options.background),
+      selector_(options.selection) {}
+
+void LandingSpotFinder::Reset() {
+  stabilizer_->Reset();
+  background_.Reset();
+  selector_.Reset();
+}
+
+LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const VehicleState& nav) {
+  Laps laps(stage_ms_);
+  LandingSpot out;
+  out.stamp = frame.stamp;
+  const cv::Mat& image = frame.image;
+  if (!frame.valid || (image.type() != CV_8UC3 && image.type() != CV_8UC1)) return out;
+  if (image.type() == CV_8UC3) {
+    cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
+  } else {
+    grey_ = image;
+  }
+  laps.Lap(LandingStage::kGrey);
+  out.motion = stabilizer_->Update(grey_);
+  const bool registered = out.motion.valid;
+  laps.Lap(LandingStage::kStabilize);
+  // Without a registration the warped history means nothing: start over.
+  if (!registered) {
+    background_.Reset();
+    selector_.Reset();
+  }
+  background_.Apply(grey_, registered ? &out.motion.H_curr_prev : nullptr);
+  laps.Lap(LandingStage::kBackground);
+  const cv::Mat evidence =
+      ObstacleEvidence(background_.difference(), background_.variance(), opt_.evidence);
+  laps.Lap(LandingStage::kEvidence);
+  out.obstacle_mask = SegmentObstacles(evidence, opt_.cut);
+  laps.Lap(LandingStage::kCut);
+
+  const render::CameraModel& camera = frame.camera_model;
+  std::optional<cv::Point2d> centre;
+  if (opt_.centre_at_nadir) centre = Nadir(camera, nav);
+  const SpotChoice choice = selector_.Update(
+      out.obstacle_mask, opt_.cut.scale, registered ? &out.motion.H_curr_prev : nullptr, centre);
+  out.mean_distance = selector_.mean_distance();
+  out.found = choice.found;
+  out.spot_px = choice.spot_px;
+  out.clearance_px = choice.clearance_px;
+  const double height = nav.p_world.z() - opt_.ground_height_m;
+  if (choice.found && height > 0 && camera.fx() > 0) {
+    out.clearance_m = choice.clearance_px * height / camera.fx();
+    out.accepted = out.clearance_m >= opt_.required_radius_m;
+    out.ground_world = GroundPoint(camera, nav, choice.spot_px, opt_.ground_height_m);
+  }
+  laps.Lap(LandingStage::kSelect);
+  return out;
+}
+
+}  // namespace uavtb::perception
