@@ -1,6 +1,7 @@
 add_library(uavtb_control
   src/formation_controller.cc
   src/gimbal.cc
+  src/landing_controller.cc
   src/leader_select.cc
   src/radio_link.cc)
 target_include_directories(uavtb_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -53,6 +53,23 @@ std::optional<cv::Point2d> Nadir(const render::CameraModel& camera, const Vehicl
 
 }  // namespace
 
+// The last frame's free-space distance at the target's re-projection, in
+// frame pixels; -1 (hence a negative clearance) outside the view.
+double LandingSpotFinder::TargetClearancePx(const render::CameraModel& camera,
+                                            const VehicleState& nav, const Vec3& target) const {
+  const cv::Mat d = selector_.last_distance();
+  if (d.empty()) return -1;
+  const Vec3 p_cam = CameraPoseOf(camera, nav).ToCamera(target);
+  if (!(p_cam.z() > 0)) return -1;
+  const std::optional<Vec2> uv = camera.Project(p_cam);
+  if (!uv) return -1;
+  const int s = opt_.cut.scale;
+  const int x = static_cast<int>(std::floor((uv->x() + 0.5) / s));
+  const int y = static_cast<int>(std::floor((uv->y() + 0.5) / s));
+  if (x < 0 || y < 0 || x >= d.cols || y >= d.rows) return -1;
+  return s * static_cast<double>(d.at<float>(y, x));
+}
+
 StabilizerOptions LandingStabilizerOptions() {
   StabilizerOptions o;
   o.corner_response = CornerResponse::kHarris;
@@ -113,7 +130,20 @@ void LandingSpotFinder::Reset() {
   selector_.Reset();
 }
 
-LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const VehicleState& nav) {
+LandingSpotEstimate ToMessage(const LandingSpot& spot, bool frame_valid) {
+  LandingSpotEstimate e;
+  e.stamp = spot.stamp;
+  e.valid = frame_valid;
+  e.found = spot.found && spot.ground_world.has_value();
+  e.accepted = e.found && spot.accepted;
+  if (spot.ground_world) e.spot_world = *spot.ground_world;
+  e.clearance_m = spot.clearance_m;
+  e.target_clearance_m = spot.target_clearance_m;
+  return e;
+}
+
+LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const VehicleState& nav,
+                                       const std::optional<Vec3>& expected) {
   Laps laps(stage_ms_);
   LandingSpot out;
   out.stamp = frame.stamp;
@@ -155,6 +185,9 @@ LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const Vehicle
     out.clearance_m = choice.clearance_px * height / camera.fx();
     out.accepted = out.clearance_m >= opt_.required_radius_m;
     out.ground_world = GroundPoint(camera, nav, choice.spot_px, opt_.ground_height_m);
+  }
+  if (expected && height > 0 && camera.fx() > 0) {
+    out.target_clearance_m = TargetClearancePx(camera, nav, *expected) * height / camera.fx();
   }
   laps.Lap(LandingStage::kSelect);
   return out;

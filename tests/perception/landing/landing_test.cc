@@ -14,6 +14,7 @@
 #include "uavtb/perception/landing/obstacle_segmentation.h"
 #include "uavtb/perception/landing/running_gaussian.h"
 #include "uavtb/perception/landing/spot_selection.h"
+#include "uavtb/perception/track/camera_pose.h"
 
 namespace uavtb::perception {
 namespace {
@@ -254,6 +255,38 @@ TEST(LandingSpotFinderTest, AvoidsAWalkerOnDriftingGround) {
   EXPECT_TRUE(spot.accepted);
   ASSERT_TRUE(spot.ground_world.has_value());
   EXPECT_NEAR(spot.ground_world->z(), 0.0, 1e-9);
+  // The spot's ground point projects back onto the spot.
+  const CameraPose pose = CameraPoseOf(frame.camera_model, nav);
+  const std::optional<Vec2> back = frame.camera_model.Project(pose.ToCamera(*spot.ground_world));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(back->x(), spot.spot_px.x, 1e-6);
+  EXPECT_NEAR(back->y(), spot.spot_px.y, 1e-6);
+  EXPECT_LT(spot.target_clearance_m, 0);  // no target given
+
+  // The controller's committed spot: clear at the chosen spot (the next
+  // frame), blocked on the walker (the one after, the walker 3 px on).
+  const auto next_frame = [&](int k) {
+    H_frame_ref = Translation(0.7, 0.3) * H_frame_ref;
+    cv::Mat image = FrameThrough(texture, H_frame_ref);
+    walker = cv::Rect(120 + 3 * k, 200, 14, 30);
+    testing::PaintObject(image(walker));
+    frame.image = image;
+  };
+  next_frame(30);
+  const LandingSpot at_spot = finder.Process(frame, nav, spot.ground_world);
+  next_frame(31);
+  const Vec3 ray = pose.R_world_cam *
+                   frame.camera_model.Unproject(
+                       Vec2(walker.x + 0.5 * walker.width, walker.y + 0.5 * walker.height), 1.0);
+  const Vec3 on_walker = pose.p_world_cam + (-pose.p_world_cam.z() / ray.z()) * ray;
+  const LandingSpot at_walker = finder.Process(frame, nav, on_walker);
+  EXPECT_GT(at_spot.target_clearance_m, 3.0);
+  EXPECT_LT(at_walker.target_clearance_m, 1.0);
+  EXPECT_GE(at_walker.target_clearance_m, 0.0);
+  const LandingSpotEstimate message = ToMessage(at_spot, frame.valid);
+  EXPECT_TRUE(message.valid && message.found && message.accepted);
+  EXPECT_EQ(message.spot_world, *at_spot.ground_world);
+  EXPECT_EQ(message.target_clearance_m, at_spot.target_clearance_m);
 }
 
 TEST(LandingSpotOptionsTest, DefaultsAreThePapersAndValid) {

@@ -41,6 +41,23 @@ struct LeaderEstimate {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 
+// The landing-spot pipeline's estimate (perception/landing/landing_spot.h):
+// the spot it chose in the frame, as a ground point, and how clear the
+// point the landing controller committed to still is.
+struct LandingSpotEstimate {
+  Tick stamp = 0;
+  Tick available = 0;
+  bool valid = false;              // a frame was processed (a dropped frame is not)
+  bool found = false;              // some free ground in view, and its ground point known
+  bool accepted = false;           // clearance_m >= the pipeline's required radius
+  Vec3 spot_world = Vec3::Zero();  // the spot's ground point (world frame)
+  double clearance_m = 0;          // its free radius
+  // This frame's free radius (not the average over frames) around the
+  // expected target, the controller's committed spot, re-projected into
+  // the frame; < 0 when none was given or it lies outside the view.
+  double target_clearance_m = -1;
+};
+
 // Where a target is expected (world frame): a controller's held estimate of
 // it, or without one where its formation's topology puts it. The prior of
 // pipelines that search a window (PipelineInput::expected_target_world) and

@@ -26,6 +26,7 @@
 #include "uavtb/perception/landing/obstacle_segmentation.h"
 #include "uavtb/perception/landing/running_gaussian.h"
 #include "uavtb/perception/landing/spot_selection.h"
+#include "uavtb/perception/messages.h"
 #include "uavtb/perception/stabilize/stabilizer.h"
 #include "uavtb/render/frame.h"
 
@@ -66,24 +67,37 @@ struct LandingSpot {
   // The spot's ground point (world): the camera ray through it meeting the
   // ground plane, from the navigation estimate; unset when the ray misses.
   std::optional<Vec3> ground_world;
+  // This frame's free radius (m) at the expected target re-projected into
+  // the frame; < 0 without one or when it lies outside the view.
+  double target_clearance_m = -1;
   cv::Mat obstacle_mask;  // CV_8UC1 on the cut's grid, 255 = obstacle
   cv::Mat mean_distance;  // D-bar, CV_32FC1, grid pixels
   EgoMotion motion;
 };
 
+// The message the landing controller reads (perception/messages.h); found
+// only with a ground point.
+LandingSpotEstimate ToMessage(const LandingSpot& spot, bool frame_valid);
+
 class LandingSpotFinder {
  public:
   explicit LandingSpotFinder(const LandingSpotOptions& options);
   // One frame (CV_8UC3 or CV_8UC1) and the vehicle's navigation estimate at
-  // its stamp. An invalid frame gives found = false and leaves the models
-  // alone; a frame the stabiliser cannot register restarts them.
-  LandingSpot Process(const render::Frame& frame, const VehicleState& navigation);
+  // its stamp; `expected_target_world` is the landing controller's
+  // committed spot, whose clearance is reported. An invalid frame gives
+  // found = false and leaves the models alone; a frame the stabiliser cannot
+  // register restarts them.
+  LandingSpot Process(const render::Frame& frame, const VehicleState& navigation,
+                      const std::optional<Vec3>& expected_target_world = std::nullopt);
   void Reset();
   // Milliseconds per stage of the last Process call.
   const std::array<double, kLandingStageCount>& stage_ms() const { return stage_ms_; }
   const Stabilizer& stabilizer() const { return *stabilizer_; }
 
  private:
+  double TargetClearancePx(const render::CameraModel& camera, const VehicleState& nav,
+                           const Vec3& target) const;
+
   LandingSpotOptions opt_;
   std::unique_ptr<Stabilizer> stabilizer_;
   RunningGaussianBackground background_;
