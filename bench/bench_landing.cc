@@ -1,7 +1,8 @@
 // Per-frame cost of the landing-spot pipeline (perception/landing/) on one
 // core (cv::setNumThreads(1)): 640 x 480 grey frames of a textured ground
 // seen by a hovering camera that wanders (0.7 px per frame and a slight
-// rotation), with four walkers. The time per frame is the benchmark's; the
+// rotation), with four walkers; and the thermal path on the same frames with
+// fixed-pattern offsets (sigma 6). The time per frame is the benchmark's; the
 // counters split it by stage (the pipeline's own clock, mean over the
 // iterations). Median of 5 repetitions:
 //   bench_landing --benchmark_report_aggregates_only=true
@@ -22,8 +23,12 @@ namespace testing = uavtb::perception::testing;
 
 constexpr int kFrames = 40;
 
-std::vector<cv::Mat> Frames() {
+// `pattern_sigma` > 0: a thermal camera's fixed-pattern offsets on top.
+std::vector<cv::Mat> Frames(double pattern_sigma) {
   const cv::Mat texture = testing::AerialTexture(3);
+  cv::Mat pattern(texture.size(), CV_16SC1, cv::Scalar(0));
+  cv::RNG rng(5);
+  if (pattern_sigma > 0) rng.fill(pattern, cv::RNG::NORMAL, 0, pattern_sigma);
   std::vector<cv::Mat> frames;
   cv::Matx33d H_frame_ref = cv::Matx33d::eye();
   for (int k = 0; k < kFrames; ++k) {
@@ -34,15 +39,25 @@ std::vector<cv::Mat> Frames() {
     for (int w = 0; w < 4; ++w) {
       testing::PaintObject(frame(cv::Rect(80 + 120 * w + 2 * phase, 120 + 60 * w, 12, 28)));
     }
+    cv::add(frame, pattern(cv::Rect(0, 0, frame.cols, frame.rows)), frame, cv::noArray(), CV_8U);
     frames.push_back(frame);
   }
   return frames;
 }
 
+// Arg 0: the RGB path (grey frames); arg 1: the thermal path, with the
+// non-uniformity correction and grid-based motion on patterned frames.
 void BM_LandingSpotFrame(benchmark::State& state) {
   cv::setNumThreads(1);
-  static const std::vector<cv::Mat> frames = Frames();
-  perception::LandingSpotFinder finder({});
+  const bool ir = state.range(0) != 0;
+  static const std::vector<cv::Mat> rgb = Frames(0), thermal = Frames(6);
+  const std::vector<cv::Mat>& frames = ir ? thermal : rgb;
+  perception::LandingSpotOptions options;
+  if (ir) {
+    options.nuc = true;
+    options.stabilizer.grid_step_px = 32;
+  }
+  perception::LandingSpotFinder finder(options);
   uavtb::render::Frame frame;
   frame.camera_model = uavtb::render::CameraModel::FromFovy(60.0, 640, 480);
   uavtb::VehicleState nav;
@@ -70,6 +85,9 @@ void BM_LandingSpotFrame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_LandingSpotFrame)
+    ->ArgName("ir")
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);

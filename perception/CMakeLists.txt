@@ -13,6 +13,7 @@ add_library(uavtb_perception
   src/landing/landing_spot.cc
   src/landing/obstacle_segmentation.cc
   src/landing/running_gaussian.cc
+  src/landing/scene_nuc.cc
   src/landing/spot_selection.cc
   src/metrics/assignment.cc
   src/metrics/coco_eval.cc

@@ -88,6 +88,8 @@ const char* LandingStageName(LandingStage stage) {
   switch (stage) {
     case LandingStage::kGrey:
       return "grey";
+    case LandingStage::kNuc:
+      return "nuc";
     case LandingStage::kStabilize:
       return "stabilize";
     case LandingStage::kBackground:
@@ -104,6 +106,7 @@ const char* LandingStageName(LandingStage stage) {
 
 Status LandingSpotOptions::Validate() const {
   if (Status s = stabilizer.Validate(); !s.ok()) return s;
+  if (Status s = nuc_options.Validate(); !s.ok()) return s;
   if (Status s = background.Validate(); !s.ok()) return s;
   if (Status s = evidence.Validate(); !s.ok()) return s;
   if (Status s = cut.Validate(); !s.ok()) return s;
@@ -121,11 +124,13 @@ Status LandingSpotOptions::Validate() const {
 LandingSpotFinder::LandingSpotFinder(const LandingSpotOptions& options)
     : opt_(options),
       stabilizer_(CreateStabilizer(options.stabilizer)),
+      nuc_(options.nuc_options),
       background_(options.background),
       selector_(options.selection) {}
 
 void LandingSpotFinder::Reset() {
   stabilizer_->Reset();
+  nuc_.Reset();
   background_.Reset();
   selector_.Reset();
 }
@@ -155,15 +160,28 @@ LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const Vehicle
     grey_ = image;
   }
   laps.Lap(LandingStage::kGrey);
-  out.motion = stabilizer_->Update(grey_);
+  // Thermal: the frame less the offsets learnt so far is what everything
+  // after sees; the stabiliser takes it in 8 bits.
+  const cv::Mat* frame_in = &grey_;
+  if (opt_.nuc) {
+    corrected_ = nuc_.Correct(grey_);
+    corrected_.convertTo(corrected8_, CV_8U);
+    frame_in = &corrected8_;
+  }
+  laps.Lap(LandingStage::kNuc);
+  out.motion = stabilizer_->Update(*frame_in);
   const bool registered = out.motion.valid;
   laps.Lap(LandingStage::kStabilize);
+  if (opt_.nuc) {
+    nuc_.Update(corrected_, registered ? &out.motion.H_curr_prev : nullptr);
+    laps.Lap(LandingStage::kNuc);
+  }
   // Without a registration the warped history means nothing: start over.
   if (!registered) {
     background_.Reset();
     selector_.Reset();
   }
-  background_.Apply(grey_, registered ? &out.motion.H_curr_prev : nullptr);
+  background_.Apply(opt_.nuc ? corrected_ : grey_, registered ? &out.motion.H_curr_prev : nullptr);
   laps.Lap(LandingStage::kBackground);
   const cv::Mat evidence =
       ObstacleEvidence(background_.difference(), background_.variance(), opt_.evidence);

@@ -119,6 +119,17 @@ class PyrLkStabilizer final : public Stabilizer {
   // pixel 2 j of the level below, so a corner at p on level l is at 2^l p on
   // the tracking level.
   void DetectCorners(TrackFrame& f) const {
+    if (opt_.grid_step_px > 0) {
+      // A fixed grid on the tracking level, clear of the LK window's half.
+      const float step = static_cast<float>(opt_.grid_step_px / opt_.downscale);
+      const float margin = 0.5f * static_cast<float>(opt_.lk_window_px);
+      const cv::Size size = f.pyramid[0].size();
+      f.corners.clear();
+      for (float y = margin; y < size.height - margin; y += step) {
+        for (float x = margin; x < size.width - margin; x += step) f.corners.emplace_back(x, y);
+      }
+      return;
+    }
     const int level = std::min(opt_.corner_level, static_cast<int>(f.pyramid.size()) / 2 - 1);
     const float to_level0 = static_cast<float>(1 << level);
     cv::goodFeaturesToTrack(f.pyramid[2 * level], f.corners, opt_.max_corners, opt_.quality_level,
@@ -332,6 +343,7 @@ Status StabilizerOptions::Validate() const {
       {"harris_k", harris_k, 1e-4, 0.25},
       {"redetect_below_tracks", static_cast<double>(redetect_below_tracks), 0, 10000},
       {"redetect_every_frames", static_cast<double>(redetect_every_frames), 1, 100000},
+      {"grid_step_px", grid_step_px, 0, 1000},
   };
   for (const auto& c : checks) {
     if (Status s = Range(c.name, c.value, c.lo, c.hi); !s.ok()) return s;

@@ -38,6 +38,7 @@ constexpr Field<StabilizerOptions> kStabilizerFields[] = {
     {"keep_tracks", &StabilizerOptions::keep_tracks},
     {"redetect_below_tracks", &StabilizerOptions::redetect_below_tracks, Closed(0, 10000)},
     {"redetect_every_frames", &StabilizerOptions::redetect_every_frames, Closed(1, 100000)},
+    {"grid_step_px", &StabilizerOptions::grid_step_px, kNonNegative},
 };
 
 using perception::FrameDifferenceOptions;

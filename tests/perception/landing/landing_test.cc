@@ -13,6 +13,7 @@
 #include "uavtb/perception/landing/landing_spot.h"
 #include "uavtb/perception/landing/obstacle_segmentation.h"
 #include "uavtb/perception/landing/running_gaussian.h"
+#include "uavtb/perception/landing/scene_nuc.h"
 #include "uavtb/perception/landing/spot_selection.h"
 #include "uavtb/perception/track/camera_pose.h"
 
@@ -287,6 +288,102 @@ TEST(LandingSpotFinderTest, AvoidsAWalkerOnDriftingGround) {
   EXPECT_TRUE(message.valid && message.found && message.accepted);
   EXPECT_EQ(message.spot_world, *at_spot.ground_world);
   EXPECT_EQ(message.target_clearance_m, at_spot.target_clearance_m);
+}
+
+// The scene drifts under a camera whose pixels carry fixed offsets (sigma
+// 8 grey levels); registration by the true motion. After 300 frames the
+// estimated offsets match the pattern: residual within 30 % RMS, correlation
+// at least 0.9 (interior, where the motion has shown each pixel's
+// neighbours).
+TEST(SceneNucTest, LearnsTheFixedPatternFromTheMovingScene) {
+  const cv::Mat texture = AerialTexture(51);
+  Rng rng(8, "test.landing.fpn");
+  cv::Mat pattern(kFrameHeight, kFrameWidth, CV_32FC1);
+  for (auto it = pattern.begin<float>(); it != pattern.end<float>(); ++it) {
+    *it = static_cast<float>(rng.Normal(0, 8));
+  }
+  pattern -= cv::mean(pattern)[0];
+  SceneNuc nuc({});
+  cv::Point2d at(0, 0);
+  for (int k = 0; k < 300; ++k) {
+    // A Lissajous wander of up to 25 px, 0.5 to 3 px per frame.
+    const cv::Point2d next(25 * std::sin(0.05 * k), 25 * std::sin(0.083 * k + 1));
+    const cv::Matx33d H = Translation(next.x - at.x, next.y - at.y);
+    at = next;
+    cv::Mat clean = FrameThrough(texture, Translation(at.x, at.y)), raw;
+    clean.convertTo(raw, CV_32F);
+    raw += pattern;
+    const cv::Mat corrected = nuc.Correct(raw);
+    nuc.Update(corrected, k > 0 ? &H : nullptr);
+  }
+  const cv::Rect inner(40, 40, kFrameWidth - 80, kFrameHeight - 80);
+  const cv::Mat o = nuc.offsets()(inner), f = pattern(inner);
+  const cv::Mat residual = o - f;
+  const double rms_f = std::sqrt(cv::mean(f.mul(f))[0]);
+  const double rms_r = std::sqrt(cv::mean(residual.mul(residual))[0]);
+  EXPECT_LE(rms_r, 0.3 * rms_f) << rms_r << " of " << rms_f;
+  cv::Scalar mo, so, mf, sf;
+  cv::meanStdDev(o, mo, so);
+  cv::meanStdDev(f, mf, sf);
+  const double corr = cv::mean((o - mo[0]).mul(f - mf[0]))[0] / (so[0] * sf[0]);
+  EXPECT_GE(corr, 0.9) << corr;
+  EXPECT_NEAR(cv::mean(nuc.offsets())[0], 0.0, 1e-3);
+}
+
+TEST(SceneNucTest, GateKeepsAMoverOutOfTheOffsets) {
+  // A static camera with no pattern and a bright block moving across: with
+  // the gate, the block leaves no trace in the offsets.
+  SceneNuc nuc({});
+  const cv::Matx33d still = cv::Matx33d::eye();
+  for (int k = 0; k < 60; ++k) {
+    cv::Mat raw(120, 160, CV_32FC1, cv::Scalar(100));
+    raw(cv::Rect(10 + 2 * k, 50, 12, 12)).setTo(180);
+    nuc.Update(nuc.Correct(raw), k > 0 ? &still : nullptr);
+  }
+  double lo, hi;
+  cv::minMaxLoc(nuc.offsets(), &lo, &hi);
+  EXPECT_LT(std::max(-lo, hi), 1e-3);
+}
+
+TEST(LandingSpotFinderTest, ThermalPathCorrectsThePatternAndFindsTheWalker) {
+  // The same hover through a thermal camera with fixed-pattern offsets
+  // (sigma 6): the non-uniformity correction and grid-based motion keep the
+  // ground registered, the walker is an obstacle and the ground mostly not.
+  const cv::Mat texture = AerialTexture(43);
+  Rng rng(9, "test.landing.ir");
+  cv::Mat pattern(kFrameHeight, kFrameWidth, CV_16SC1);
+  for (auto it = pattern.begin<short>(); it != pattern.end<short>(); ++it) {
+    *it = static_cast<short>(std::lround(rng.Normal(0, 6)));
+  }
+  LandingSpotOptions o;
+  o.nuc = true;
+  o.stabilizer.grid_step_px = 32;
+  ASSERT_TRUE(o.Validate().ok());
+  LandingSpotFinder finder(o);
+  render::Frame frame;
+  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
+  VehicleState nav;
+  nav.p_world = Vec3(0, 0, 30);
+  cv::Matx33d H_frame_ref = cv::Matx33d::eye();
+  LandingSpot spot;
+  cv::Rect walker;
+  for (int k = 0; k < 60; ++k) {
+    H_frame_ref = Translation(0.8 * std::cos(0.1 * k), 0.8 * std::sin(0.1 * k)) * H_frame_ref;
+    cv::Mat image = FrameThrough(texture, H_frame_ref);
+    walker = cv::Rect(120 + 2 * k, 200, 14, 30);
+    testing::PaintObject(image(walker));
+    cv::add(image, pattern, image, cv::noArray(), CV_8U);
+    frame.image = image;
+    frame.stamp = k * 100000;
+    spot = finder.Process(frame, nav);
+    ASSERT_TRUE(k == 0 || spot.motion.valid)
+        << k << ": " << EgoMotionFailureName(spot.motion.failure);
+  }
+  const cv::Rect cells(walker.x / 4, walker.y / 4, walker.width / 4, walker.height / 4);
+  EXPECT_GT(cv::countNonZero(spot.obstacle_mask(cells)), cells.area() / 2);
+  EXPECT_LT(cv::countNonZero(spot.obstacle_mask), 4 * cells.area());
+  EXPECT_TRUE(spot.found);
+  EXPECT_GT(finder.stage_ms()[static_cast<int>(LandingStage::kNuc)], 0.0);
 }
 
 TEST(LandingSpotOptionsTest, DefaultsAreThePapersAndValid) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/ego_scene.h"
+#include "uavtb/core/rng.h"
 #include "uavtb/perception/stabilize/stabilizer.h"
 
 namespace uavtb::perception {
@@ -229,6 +230,32 @@ TEST(StabilizerTest, KeptTracksAreRedetectedWhenFewerThan100Survive) {
     }
   }
   EXPECT_GE(by_count, 2) << "the band must force re-detections by count";
+}
+
+TEST(StabilizerTest, AGridOfPointsTracksAViewWithFixedPatternNoise) {
+  // Thermal frames: the fixed pattern stays put while the scene moves, and
+  // would make false corners; a fixed grid of points needs no corners.
+  const cv::Mat texture = AerialTexture(23);
+  Rng rng(4, "test.stabilize.fpn");
+  cv::Mat pattern(kFrameHeight, kFrameWidth, CV_16SC1);
+  for (auto it = pattern.begin<short>(); it != pattern.end<short>(); ++it) {
+    *it = static_cast<short>(std::lround(rng.Normal(0, 6)));
+  }
+  const auto with_pattern = [&](const cv::Mat& clean) {
+    cv::Mat out;
+    cv::add(clean, pattern, out, cv::noArray(), CV_8U);
+    return out;
+  };
+  StabilizerOptions opt;
+  opt.grid_step_px = 32;
+  ASSERT_TRUE(opt.Validate().ok());
+  const cv::Matx33d H = AboutCentre(0.3, 1.003, 2.2, -1.4);
+  auto stabilizer = CreateStabilizer(opt);
+  stabilizer->Update(with_pattern(FrameThrough(texture, cv::Matx33d::eye())));
+  EXPECT_EQ(stabilizer->Points().size(), 20u * 15u);
+  const EgoMotion m = stabilizer->Update(with_pattern(FrameThrough(texture, H)));
+  ASSERT_TRUE(m.valid) << EgoMotionFailureName(m.failure);
+  EXPECT_LT(MaxTransferGapPx(m.H_curr_prev, H), 0.3);
 }
 
 TEST(StabilizerTest, TexturelessFrameIsInvalid) {

@@ -25,6 +25,7 @@
 #include "uavtb/core/types.h"
 #include "uavtb/perception/landing/obstacle_segmentation.h"
 #include "uavtb/perception/landing/running_gaussian.h"
+#include "uavtb/perception/landing/scene_nuc.h"
 #include "uavtb/perception/landing/spot_selection.h"
 #include "uavtb/perception/messages.h"
 #include "uavtb/perception/stabilize/stabilizer.h"
@@ -41,6 +42,11 @@ StabilizerOptions LandingStabilizerOptions();
 
 struct LandingSpotOptions {
   StabilizerOptions stabilizer = LandingStabilizerOptions();
+  // Thermal frames: the scene-based non-uniformity correction first
+  // (landing/scene_nuc.h), and with it the stabiliser usually on a point
+  // grid (StabilizerOptions::grid_step_px).
+  bool nuc = false;
+  SceneNucOptions nuc_options;
   RunningGaussianOptions background;
   ObstacleEvidenceOptions evidence;
   ObstacleCutOptions cut;
@@ -53,8 +59,8 @@ struct LandingSpotOptions {
   Status Validate() const;
 };
 
-enum class LandingStage { kGrey, kStabilize, kBackground, kEvidence, kCut, kSelect };
-inline constexpr int kLandingStageCount = 6;
+enum class LandingStage { kGrey, kNuc, kStabilize, kBackground, kEvidence, kCut, kSelect };
+inline constexpr int kLandingStageCount = 7;
 const char* LandingStageName(LandingStage stage);
 
 struct LandingSpot {
@@ -100,10 +106,11 @@ class LandingSpotFinder {
 
   LandingSpotOptions opt_;
   std::unique_ptr<Stabilizer> stabilizer_;
+  SceneNuc nuc_;
   RunningGaussianBackground background_;
   SpotSelector selector_;
   std::array<double, kLandingStageCount> stage_ms_{};
-  cv::Mat grey_;
+  cv::Mat grey_, corrected_, corrected8_;
 };
 
 }  // namespace uavtb::perception

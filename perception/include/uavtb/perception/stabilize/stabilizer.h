@@ -112,6 +112,11 @@ struct StabilizerOptions {
   int redetect_below_tracks = 100;
   int redetect_every_frames = 20;
   HomographyFit fit = HomographyFit::kOpenCv;
+  // > 0: track a fixed grid of points this many full-resolution pixels apart
+  // instead of corners (gradient-based motion for thermal frames, whose
+  // corners are few and whose fixed-pattern noise makes false ones; the
+  // landing paper's IR path). 0: corners.
+  double grid_step_px = 0;
 
   Status Validate() const;
 };
