@@ -36,6 +36,7 @@ add_library(uavtb_scenarios
   src/run/bus.cc
   src/run/camera_stages.cc
   src/run/control_stages.cc
+  src/run/landing_stages.cc
   src/run/metrics.cc
   src/run/probe.cc
   src/run/record_stage.cc

@@ -34,6 +34,7 @@ double Climb(const LandingOptions& o, double z, double to_z, double speed) {
 void Enter(LandingState& s, LandingMode mode, Tick now) {
   s.mode = mode;
   s.mode_since = now;
+  s.still_since = -1;
   s.accepted_run = 0;
   s.blocked_run = 0;
 }
@@ -108,6 +109,7 @@ Status LandingOptions::Validate() const {
     const char* name;
     double value, lo, hi;
   } checks[] = {
+      {"min_eval_s", min_eval_s, 0, 1e4},
       {"accept_frames", static_cast<double>(accept_frames), 1, 1000},
       {"stable_m", stable_m, 0, 1000},
       {"search_after_s", search_after_s, 0, 1e6},
@@ -120,6 +122,8 @@ Status LandingOptions::Validate() const {
       {"relocate_climb_m", relocate_climb_m, 0, 1000},
       {"commit_height_m", commit_height_m, 0, 1000},
       {"touchdown_height_m", touchdown_height_m, 0, 100},
+      {"landed_speed", landed_speed, 0, 10},
+      {"landed_s", landed_s, 0, 100},
       {"search_legs", static_cast<double>(search_legs), 0, 1000},
       {"search_leg_m", search_leg_m, 1e-3, 1e4},
       {"forced_speed", forced_speed, 1e-3, 10},
@@ -163,7 +167,9 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
   Vec3 v = Vec3::Zero();
   switch (s.mode) {
     case LandingMode::kHoverEval: {
-      if (fresh && CountAccepted(o, s, e)) {
+      const bool settled = static_cast<double>(in.now - s.mode_since) >=
+                           o.min_eval_s * static_cast<double>(kTicksPerSecond);
+      if (fresh && settled && CountAccepted(o, s, e)) {
         Commit(s, s.run_first, in.now);
         break;
       }
@@ -222,7 +228,15 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
     }
     case LandingMode::kCommit:
     case LandingMode::kForced: {
-      if (h <= o.touchdown_height_m) {
+      if (std::abs(ego.v_world.z()) < o.landed_speed) {
+        if (s.still_since < 0) s.still_since = in.now;
+      } else {
+        s.still_since = -1;
+      }
+      const bool stopped =
+          s.still_since >= 0 && static_cast<double>(in.now - s.still_since) >=
+                                    o.landed_s * static_cast<double>(kTicksPerSecond);
+      if (h <= o.touchdown_height_m || stopped) {
         s.forced = s.mode == LandingMode::kForced;
         Enter(s, LandingMode::kTouchdown, in.now);
         break;
@@ -233,6 +247,7 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
       break;
     }
     case LandingMode::kTouchdown:
+      v.z() = -o.forced_speed;  // held down
       break;
     case LandingMode::kSearch: {
       if (fresh && CountAccepted(o, s, e)) {

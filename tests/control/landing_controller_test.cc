@@ -27,9 +27,17 @@ LandingSpotEstimate Spot(const Vec3& p, double clearance_m = 5.0, double target_
   return e;
 }
 
+// The options with HOVER_EVAL counting from the first estimate (the tests
+// of the other transitions do not wait for a background to settle).
+LandingOptions Immediate() {
+  LandingOptions o;
+  o.min_eval_s = 0;
+  return o;
+}
+
 class Flight {
  public:
-  explicit Flight(LandingOptions o = {}) : opt_(o) { ego_.p_world = Vec3(0, 0, 30); }
+  explicit Flight(LandingOptions o = Immediate()) : opt_(o) { ego_.p_world = Vec3(0, 0, 30); }
 
   // One controller tick; `estimate` is the pipeline's latest (a new frame
   // every kTicksPerFrame ticks gets a new stamp).
@@ -40,7 +48,10 @@ class Flight {
     in.spot = estimate;
     in.spot.stamp = (tick_ / kTicksPerFrame) * kTicksPerFrame * kDt;
     const LandingCommand c = ComputeLanding(opt_, in, state_);
-    ego_.p_world += c.v_world * ToSeconds(kDt);
+    // The vehicle flies the command until it stands on the floor.
+    ego_.v_world = c.v_world;
+    if (ego_.p_world.z() <= floor_z_ && ego_.v_world.z() < 0) ego_.v_world.z() = 0;
+    ego_.p_world += ego_.v_world * ToSeconds(kDt);
     now_ += kDt;
     ++tick_;
     return c;
@@ -62,6 +73,9 @@ class Flight {
     return c;
   }
   VehicleState& ego() { return ego_; }
+  // Where the vehicle meets the ground in its navigation frame (a height
+  // bias of the navigation estimate).
+  void set_floor(double z) { floor_z_ = z; }
   LandingState& state() { return state_; }
   double seconds() const { return ToSeconds(now_); }
 
@@ -71,6 +85,7 @@ class Flight {
   VehicleState ego_;
   Tick now_ = 0;
   int tick_ = 0;
+  double floor_z_ = -1e9;
 };
 
 auto ModeIs(LandingMode m) {
@@ -97,10 +112,23 @@ TEST(LandingControllerTest, CommitsAfterFiveStableAcceptedFrames) {
   EXPECT_EQ(g.state().mode, LandingMode::kTranslate);
 }
 
+TEST(LandingControllerTest, CountsNothingBeforeTheMinimumEvaluationTime) {
+  // The default waits 2 s for the background to settle: accepted frames
+  // before then do not count, and five after it commit.
+  Flight f(LandingOptions{});
+  const Vec3 spot(6, 2, 0);
+  f.Until([&](const LandingCommand&) { return f.seconds() >= 1.9; }, [&] { return Spot(spot); }, 5);
+  EXPECT_EQ(f.state().mode, LandingMode::kHoverEval);
+  const LandingCommand c = f.Until(
+      ModeIs(LandingMode::kTranslate), [&] { return Spot(spot); }, 5);
+  ASSERT_EQ(c.mode, LandingMode::kTranslate);
+  EXPECT_GE(f.seconds(), 2.0 + 4 * 0.1);
+  EXPECT_LT(f.seconds(), 2.0 + 6 * 0.1);
+}
+
 TEST(LandingControllerTest, RepeatedEstimatesCountOnce) {
   // The same stamp held over 50 ticks is one frame, not 50.
-  Flight f;
-  LandingOptions o;
+  LandingOptions o = Immediate();
   LandingState s;
   LandingInput in;
   in.ego.p_world = Vec3(0, 0, 30);
@@ -182,11 +210,31 @@ TEST(LandingControllerTest, CommitsBelowOneAndAHalfMetresAndTouchesDown) {
   EXPECT_FALSE(f.state().forced);
   EXPECT_LE(f.ego().p_world.z(), 0.15 + 1e-9);
   EXPECT_LT(std::hypot(f.ego().p_world.x(), f.ego().p_world.y() - 3), 0.5);
-  EXPECT_EQ(f.Step(Spot(spot)).v_world, Vec3::Zero());
+  EXPECT_EQ(f.Step(Spot(spot)).v_world, Vec3(0, 0, -0.3));  // held down
+}
+
+TEST(LandingControllerTest, DetectsTheLandingWhenTheNavigationHeightIsOff) {
+  // The navigation height reads 1.2 m on the ground: the vehicle stops
+  // sinking there, and one second later the land detector declares the
+  // touchdown; the command then holds it down.
+  Flight f;
+  f.set_floor(1.2);
+  const Vec3 spot(0, 2, 0);
+  f.Until(
+      ModeIs(LandingMode::kCommit), [&] { return Spot(spot); }, 120);
+  ASSERT_EQ(f.state().mode, LandingMode::kCommit);
+  const double committed_s = f.seconds();
+  const LandingCommand c = f.Until(
+      ModeIs(LandingMode::kTouchdown), [&] { return Spot(spot); }, 10);
+  ASSERT_EQ(c.mode, LandingMode::kTouchdown);
+  EXPECT_NEAR(f.ego().p_world.z(), 1.2, 0.02);
+  // 0.3 m at 0.7 m/s to the floor, then one still second.
+  EXPECT_NEAR(f.seconds() - committed_s, 0.3 / 0.7 + 1.0, 0.06);
+  EXPECT_NEAR(f.Step(Spot(spot)).v_world.z(), -0.3, 1e-12);
 }
 
 TEST(LandingControllerTest, SearchesASquareSpiralAfterTheSearchTime) {
-  LandingOptions o;
+  LandingOptions o = Immediate();
   o.search_after_s = 5;
   o.search_leg_m = 10;
   Flight f(o);
@@ -213,7 +261,7 @@ TEST(LandingControllerTest, SearchesASquareSpiralAfterTheSearchTime) {
 }
 
 TEST(LandingControllerTest, NothingSafeEndsInAForcedSlowDescentOnTheBestSpot) {
-  LandingOptions o;
+  LandingOptions o = Immediate();
   o.search_after_s = 2;
   o.search_legs = 3;
   o.search_leg_m = 5;

@@ -6,6 +6,9 @@ uavtb_add_test(scenario_loader_test
   LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scheduler_test SOURCES run/scheduler_test.cc LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(scenario_run_test SOURCES run/run_test.cc LIBS uavtb_scenarios LABELS scenario)
+# Landing-spot selection and the landing controller in the closed loop.
+uavtb_add_test(landing_run_test SOURCES run/landing_run_test.cc LIBS uavtb_scenarios
+  LABELS scenario)
 uavtb_add_test(metrics_test SOURCES run/metrics_test.cc LIBS uavtb_scenarios LABELS unit)
 uavtb_add_test(png_test SOURCES output/png_test.cc output/plot_test.cc
   LIBS uavtb_scenarios opencv_imgcodecs opencv_imgproc LABELS unit)

@@ -1,9 +1,12 @@
 // The landing-spot pipeline composed from its stages (landing/landing_spot.h).
 #include "uavtb/perception/landing/landing_spot.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "uavtb/perception/track/camera_pose.h"
 
@@ -53,12 +56,13 @@ std::optional<cv::Point2d> Nadir(const render::CameraModel& camera, const Vehicl
 
 }  // namespace
 
-// The last frame's free-space distance at the target's re-projection, in
-// frame pixels; -1 (hence a negative clearance) outside the view.
+// The distance from the target's re-projection to the nearest obstacle of
+// this frame's mask, in frame pixels (the view's border does not count: a
+// low camera sees little ground, not an obstacle); -1 outside the view, and
+// the frame's diagonal when nothing in view is an obstacle.
 double LandingSpotFinder::TargetClearancePx(const render::CameraModel& camera,
-                                            const VehicleState& nav, const Vec3& target) const {
-  const cv::Mat d = selector_.last_distance();
-  if (d.empty()) return -1;
+                                            const VehicleState& nav, const cv::Mat& mask,
+                                            const Vec3& target) const {
   const Vec3 p_cam = CameraPoseOf(camera, nav).ToCamera(target);
   if (!(p_cam.z() > 0)) return -1;
   const std::optional<Vec2> uv = camera.Project(p_cam);
@@ -66,8 +70,15 @@ double LandingSpotFinder::TargetClearancePx(const render::CameraModel& camera,
   const int s = opt_.cut.scale;
   const int x = static_cast<int>(std::floor((uv->x() + 0.5) / s));
   const int y = static_cast<int>(std::floor((uv->y() + 0.5) / s));
-  if (x < 0 || y < 0 || x >= d.cols || y >= d.rows) return -1;
-  return s * static_cast<double>(d.at<float>(y, x));
+  if (x < 0 || y < 0 || x >= mask.cols || y >= mask.rows) return -1;
+  std::vector<cv::Point> obstacles;
+  cv::findNonZero(mask, obstacles);
+  double best2 = std::numeric_limits<double>::infinity();
+  for (const cv::Point& o : obstacles) {
+    best2 = std::min(best2, static_cast<double>((o.x - x) * (o.x - x) + (o.y - y) * (o.y - y)));
+  }
+  if (obstacles.empty()) return std::hypot(camera.width(), camera.height());
+  return s * std::sqrt(best2);
 }
 
 StabilizerOptions LandingStabilizerOptions() {
@@ -76,7 +87,7 @@ StabilizerOptions LandingStabilizerOptions() {
   o.harris_k = 0.04;
   o.max_corners = 150;
   o.min_distance_px = 40;
-  o.quality_level = 1e-4;
+  o.quality_level = 1e-6;
   o.keep_tracks = true;
   o.redetect_below_tracks = 100;
   o.redetect_every_frames = 20;
@@ -115,6 +126,10 @@ Status LandingSpotOptions::Validate() const {
     return Status::Error("landing_spot: required_radius_m must be > 0, got " +
                          FormatNumber(required_radius_m));
   }
+  if (warmup_frames < 0 || warmup_frames > 10000) {
+    return Status::Error("landing_spot: warmup_frames must be in [0, 10000], got " +
+                         std::to_string(warmup_frames));
+  }
   if (!std::isfinite(ground_height_m)) {
     return Status::Error("landing_spot: ground_height_m must be finite");
   }
@@ -133,6 +148,7 @@ void LandingSpotFinder::Reset() {
   nuc_.Reset();
   background_.Reset();
   selector_.Reset();
+  registered_run_ = 0;
 }
 
 LandingSpotEstimate ToMessage(const LandingSpot& spot, bool frame_valid) {
@@ -143,6 +159,8 @@ LandingSpotEstimate ToMessage(const LandingSpot& spot, bool frame_valid) {
   e.accepted = e.found && spot.accepted;
   if (spot.ground_world) e.spot_world = *spot.ground_world;
   e.clearance_m = spot.clearance_m;
+  e.spot_px = Vec2(spot.spot_px.x, spot.spot_px.y);
+  e.clearance_px = spot.clearance_px;
   e.target_clearance_m = spot.target_clearance_m;
   return e;
 }
@@ -177,6 +195,7 @@ LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const Vehicle
     laps.Lap(LandingStage::kNuc);
   }
   // Without a registration the warped history means nothing: start over.
+  registered_run_ = registered ? registered_run_ + 1 : 0;
   if (!registered) {
     background_.Reset();
     selector_.Reset();
@@ -195,17 +214,18 @@ LandingSpot LandingSpotFinder::Process(const render::Frame& frame, const Vehicle
   const SpotChoice choice = selector_.Update(
       out.obstacle_mask, opt_.cut.scale, registered ? &out.motion.H_curr_prev : nullptr, centre);
   out.mean_distance = selector_.mean_distance();
-  out.found = choice.found;
+  out.found = choice.found && registered_run_ >= opt_.warmup_frames;
   out.spot_px = choice.spot_px;
   out.clearance_px = choice.clearance_px;
   const double height = nav.p_world.z() - opt_.ground_height_m;
-  if (choice.found && height > 0 && camera.fx() > 0) {
+  if (out.found && height > 0 && camera.fx() > 0) {
     out.clearance_m = choice.clearance_px * height / camera.fx();
     out.accepted = out.clearance_m >= opt_.required_radius_m;
     out.ground_world = GroundPoint(camera, nav, choice.spot_px, opt_.ground_height_m);
   }
   if (expected && height > 0 && camera.fx() > 0) {
-    out.target_clearance_m = TargetClearancePx(camera, nav, *expected) * height / camera.fx();
+    out.target_clearance_m =
+        TargetClearancePx(camera, nav, out.obstacle_mask, *expected) * height / camera.fx();
   }
   laps.Lap(LandingStage::kSelect);
   return out;

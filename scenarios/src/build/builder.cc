@@ -91,6 +91,7 @@ StatusOr<std::unique_ptr<RunState>> BuildRun(const Scenario& s, std::uint64_t se
   const Tick step = w.timestep();
   run->end = FromSeconds(s.duration_s);
   run->metrics.assign(s.controllers.size(), MetricsAccumulator(s.metrics_after_s));
+  run->landing.assign(s.controllers.size(), LandingMetrics{});
   run->recorder = Recorder(TimeseriesColumns(s));
 
   // What the report says of each camera and controller; the stages fill it.

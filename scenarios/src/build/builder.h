@@ -56,6 +56,8 @@ struct RunState {
   std::vector<ControllerStats> controllers;  // scenario order
   // One per controller (follower); the report takes the worst of them.
   std::vector<MetricsAccumulator> metrics;
+  // One per controller too; only landing controllers fill theirs.
+  std::vector<LandingMetrics> landing;
   Recorder recorder{{}};           // timeseries.csv
   std::string injections;          // injections.jsonl
   std::vector<std::string> notes;  // rate roundings

@@ -2,6 +2,7 @@
 
 #include "run/camera_stages.h"
 #include "run/control_stages.h"
+#include "run/landing_stages.h"
 #include "uavtb/perception/pipeline/pipeline.h"
 
 namespace uavtb::scenarios {
@@ -40,6 +41,23 @@ Status MakeLeaderMoments(BuildContext& ctx, const CameraConfig& camera, CameraSt
   return AddLeaderPipeline(ctx, camera, stats, std::move(pipeline).value(), out);
 }
 
+Status MakeLandingSpot(BuildContext&, const CameraConfig& camera, CameraStats& stats,
+                       std::vector<std::unique_ptr<Stage>>& out) {
+  out.push_back(std::make_unique<LandingPipelineStage>(stats, camera.perception->landing_spot));
+  return Status::Ok();
+}
+
+// The landing controller and its observer.
+Status MakeLanding(BuildContext& ctx, int k, std::vector<std::unique_ptr<Stage>>& out) {
+  RunState& run = ctx.run;
+  const ControllerConfig& c = *run.controllers[k].config;
+  const Tick period = run.controllers[k].period;
+  out.push_back(std::make_unique<LandingControlStage>(c, period));
+  out.push_back(
+      std::make_unique<LandingObserverStage>(ctx.scenario, *run.world, c, period, run.landing[k]));
+  return Status::Ok();
+}
+
 // The formation controller, with the leader's radio link before it (source
 // radio or both) and the camera's gimbal after it, then its observer.
 Status MakeFormation(BuildContext& ctx, int k, std::vector<std::unique_ptr<Stage>>& out) {
@@ -68,9 +86,11 @@ Status MakeFormation(BuildContext& ctx, int k, std::vector<std::unique_ptr<Stage
 const std::vector<PipelineKind> kPipelines = {
     {"color_blob", &MakeColorBlob},
     {"leader_moments", &MakeLeaderMoments},
+    {"landing_spot", &MakeLandingSpot},
 };
 const std::vector<ControllerKind> kControllers = {
     {"formation", &MakeFormation},
+    {"landing", &MakeLanding},
 };
 
 }  // namespace

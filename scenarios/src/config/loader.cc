@@ -232,7 +232,9 @@ const std::vector<std::string>& KnownMetrics() {
   static const std::vector<std::string> kMetrics = {
       "formation_error_rms",   "formation_error_max",   "longest_lost_s",
       "time_lost_s",           "time_tracked_fraction", "range_error_rms",
-      "bearing_error_rms_deg", "final_formation_error", "turn_detection_delay_s"};
+      "bearing_error_rms_deg", "final_formation_error", "turn_detection_delay_s",
+      "landing_success",       "touchdown_clearance_m", "time_to_decision_s",
+      "time_to_touchdown_s",   "landing_aborts",        "landing_forced"};
   return kMetrics;
 }
 

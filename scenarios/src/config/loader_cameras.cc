@@ -75,27 +75,51 @@ void Parser::ParseCamera(const Value& item) {
 PerceptionConfig Parser::ParsePerception(const Value& block, const CameraConfig& camera) {
   PerceptionConfig p;
   Keys allowed = {"pipeline", "latency_ms", "target", "detector", "tracker", "adapt"};
-  allowed.insert(allowed.end(), ColorBlobKeys().begin(), ColorBlobKeys().end());
-  allowed.insert(allowed.end(), LeaderMomentsKeys().begin(), LeaderMomentsKeys().end());
-  const std::optional<Map> m = Map::Open(block, allowed, {"target"});
-  if (!m) return p;
-  m->ReadChoice("pipeline", p.pipeline, {"color_blob", "leader_moments"}, "perception pipeline");
-  m->Read("latency_ms", p.latency_ms, kNonNegative);
-  p.target = ReadVehicleRef(*m->Get("target"));
-  if (!doc_.failed() && p.target == camera.vehicle) {
-    m->Get("target")->Fail("target must be a vehicle other than the camera's own ('" +
-                           camera.vehicle + "')");
+  for (const Keys* keys : {&ColorBlobKeys(), &LeaderMomentsKeys(), &LandingSpotKeys()}) {
+    allowed.insert(allowed.end(), keys->begin(), keys->end());
   }
-  // Each pipeline's own keys; `tracker` (the Kalman filter) is shared.
-  const bool moments = p.pipeline == "leader_moments";
-  const Keys& foreign = moments ? ColorBlobKeys() : LeaderMomentsKeys();
+  const std::optional<Map> m = Map::Open(block, allowed);
+  if (!m) return p;
+  m->ReadChoice("pipeline", p.pipeline, {"color_blob", "leader_moments", "landing_spot"},
+                "perception pipeline");
+  m->Read("latency_ms", p.latency_ms, kNonNegative);
+  if (doc_.failed()) return p;
+  // A leader pipeline looks for a vehicle; landing_spot for ground.
+  if (p.leader()) {
+    const std::optional<Value> target = m->Get("target");
+    if (!target) {
+      doc_.Fail(m->self().line(), m->self().path() + ".target", "required key is missing");
+      return p;
+    }
+    p.target = ReadVehicleRef(*target);
+    if (!doc_.failed() && p.target == camera.vehicle) {
+      target->Fail("target must be a vehicle other than the camera's own ('" + camera.vehicle +
+                   "')");
+    }
+  }
+  // Each pipeline's own keys; `tracker` (the Kalman filter) is shared by
+  // the leader pipelines, `stabilizer` by leader_moments and landing_spot.
+  const bool moments = p.pipeline == "leader_moments", landing = p.pipeline == "landing_spot";
+  std::vector<std::string_view> foreign;
+  const auto add = [&foreign](const Keys& keys) {
+    foreign.insert(foreign.end(), keys.begin(), keys.end());
+  };
+  if (!moments) add(LeaderMomentsKeys());
+  if (moments || landing) add(ColorBlobKeys());
+  if (!landing) add(LandingSpotKeys());
+  if (landing) foreign.insert(foreign.end(), {"target", "detector", "tracker", "adapt"});
   for (const std::string_view key : foreign) {
+    if (landing && key == "stabilizer") continue;
     if (m->Has(key) && !doc_.failed()) {
       m->Get(key)->Fail("key '" + std::string(key) + "' is not used by pipeline " + p.pipeline);
     }
   }
   if (moments) {
     ReadLeaderMoments(*m, base_dir_, p.leader_moments);
+    return p;
+  }
+  if (landing) {
+    ReadLandingSpot(*m, camera.ir.has_value(), p.landing_spot);
     return p;
   }
   if (camera.ir && !doc_.failed()) {

@@ -12,14 +12,15 @@
 namespace uavtb::scenarios::loader_internal {
 
 void Parser::ParseController(const Value& item) {
-  const std::optional<Map> m = Map::Open(item,
-                                         {"type", "vehicle", "camera", "leader", "source", "radio",
-                                          "gimbal", "rate_hz", "offset", "gains", "limits", "lost"},
-                                         {"vehicle"});
+  const std::optional<Map> m =
+      Map::Open(item,
+                {"type", "vehicle", "camera", "leader", "source", "radio", "gimbal", "rate_hz",
+                 "offset", "gains", "limits", "lost", "landing"},
+                {"vehicle"});
   if (!m) return;
   ControllerConfig c;
   c.line = item.line();
-  m->ReadChoice("type", c.type, {"formation"}, "controller type");
+  m->ReadChoice("type", c.type, {"formation", "landing"}, "controller type");
   const Value vehicle = *m->Get("vehicle");
   c.vehicle = ReadVehicleRef(vehicle);
   if (doc_.failed()) return;
@@ -33,6 +34,14 @@ void Parser::ParseController(const Value& item) {
                  "); a vehicle with a controller must not also have one");
     return;
   }
+  if (!c.formation_type()) {
+    ParseLandingController(*m, item, c);
+    return;
+  }
+  if (m->Has("landing") && !doc_.failed()) {
+    m->Get("landing")->Fail("key 'landing' is not used by controller type formation");
+    return;
+  }
   ReadLeaderLink(*m, c);
   if (!ParseControllerLeader(*m, c)) return;
   ReadRate(*m, "rate_hz", c.rate_hz);
@@ -42,6 +51,50 @@ void Parser::ParseController(const Value& item) {
   ReadFields(*m, "lost", kLostFields, c.formation);
   if (const Status st = c.formation.Validate(); !doc_.failed() && !st.ok()) {
     item.Fail(st.message());
+  }
+  s_.controllers.push_back(std::move(c));
+}
+
+// A landing controller: its camera (required, with pipeline landing_spot),
+// its rate and its `landing` options; the formation keys are not its.
+void Parser::ParseLandingController(const Map& m, const Value& item, ControllerConfig& c) {
+  for (const char* key :
+       {"leader", "source", "radio", "gimbal", "offset", "gains", "limits", "lost"}) {
+    if (m.Has(key) && !doc_.failed()) {
+      m.Get(key)->Fail("key '" + std::string(key) + "' is not used by controller type landing");
+      return;
+    }
+  }
+  const std::optional<Value> camera = m.Get("camera");
+  if (!camera) {
+    doc_.Fail(m.self().line(), m.self().path() + ".camera", "required key is missing");
+    return;
+  }
+  c.camera = camera->AsString().value_or("");
+  const CameraConfig* cam = FindCamera(c.vehicle, c.camera);
+  if (!doc_.failed() && !cam) {
+    camera->Fail("camera '" + c.camera + "' is not defined on vehicle '" + c.vehicle + "'" +
+                 SuggestionSuffix(c.camera, Views(CameraNamesOn(c.vehicle))));
+    return;
+  }
+  if (!doc_.failed() && (!cam->perception || cam->perception->pipeline != "landing_spot")) {
+    camera->Fail("camera '" + c.vehicle + "/" + c.camera +
+                 "' has no perception block with pipeline landing_spot");
+    return;
+  }
+  ReadRate(m, "rate_hz", c.rate_hz);
+  ReadFields(m, "landing", kLandingFields, c.landing);
+  if (doc_.failed()) return;
+  if (const Status st = c.landing.Validate(); !st.ok()) {
+    (m.Has("landing") ? *m.Get("landing") : item).Fail(st.message());
+    return;
+  }
+  if (c.landing.abort_radius_m >= cam->perception->landing_spot.required_radius_m) {
+    (m.Has("landing") ? *m.Get("landing") : item)
+        .Fail("landing.abort_radius_m (" + FormatNumber(c.landing.abort_radius_m) +
+              ") must be less than the pipeline's required_radius_m (" +
+              FormatNumber(cam->perception->landing_spot.required_radius_m) + ")");
+    return;
   }
   s_.controllers.push_back(std::move(c));
 }

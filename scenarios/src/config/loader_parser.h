@@ -85,6 +85,7 @@ class Parser {
   // The camera (required unless the controller follows the radio alone)
   // and the leader it follows (the camera's target; required without one).
   bool ParseControllerLeader(const Map& m, ControllerConfig& c);
+  void ParseLandingController(const Map& m, const Value& item, ControllerConfig& c);
 
   void ParseEvent(const Value& item);
 

@@ -67,6 +67,45 @@ constexpr Field<MixtureOfGaussiansOptions> kMogFields[] = {
     {"open_kernel_px", &MixtureOfGaussiansOptions::open_kernel_px, Closed(0, 15)},
 };
 
+using perception::RunningGaussianOptions;
+constexpr Field<RunningGaussianOptions> kBackgroundFields[] = {
+    {"alpha", &RunningGaussianOptions::alpha, yaml_reader::AboveUpTo(0, 1)},
+    {"variance_max", &RunningGaussianOptions::variance_max, kPositive},
+};
+using perception::ObstacleEvidenceOptions;
+constexpr Field<ObstacleEvidenceOptions> kEvidenceFields[] = {
+    {"weight_by_variance", &ObstacleEvidenceOptions::weight_by_variance},
+    {"sigma0", &ObstacleEvidenceOptions::sigma0, kPositive},
+    {"box_px", &ObstacleEvidenceOptions::box_px, Closed(1, 15)},
+};
+using perception::ObstacleCutOptions;
+constexpr Field<ObstacleCutOptions> kCutFields[] = {
+    {"scale", &ObstacleCutOptions::scale, Closed(1, 16)},
+    {"tau", &ObstacleCutOptions::tau, kNonNegative},
+    {"lambda", &ObstacleCutOptions::lambda, kNonNegative},
+};
+using perception::SpotSelectionOptions;
+constexpr Field<SpotSelectionOptions> kSelectionFields[] = {
+    {"history", &SpotSelectionOptions::history, Closed(1, 1000)},
+    {"lambda_c", &SpotSelectionOptions::lambda_c, kNonNegative},
+};
+using perception::LandingSpotOptions;
+constexpr Field<LandingSpotOptions> kLandingSpotFields[] = {
+    {"required_radius_m", &LandingSpotOptions::required_radius_m, kPositive},
+    {"ground_height_m", &LandingSpotOptions::ground_height_m},
+    {"centre_at_nadir", &LandingSpotOptions::centre_at_nadir},
+    {"warmup_frames", &LandingSpotOptions::warmup_frames, Closed(0, 10000)},
+};
+struct NucBlock {
+  bool enabled = false;
+  double mu = 0, gate = 0;
+};
+constexpr Field<NucBlock> kNucFields[] = {
+    {"enabled", &NucBlock::enabled},
+    {"mu", &NucBlock::mu, kPositive},
+    {"gate", &NucBlock::gate, kPositive},
+};
+
 using Dm642Model = LeaderMomentsConfig::Dm642Model;
 constexpr Field<Dm642Model> kDm642ModelFields[] = {
     {"cpu_clock_mhz", &Dm642Model::cpu_clock_mhz, kPositive},
@@ -298,6 +337,38 @@ const Keys& LeaderMomentsKeys() {
                              "identification", "mean_shift", "arithmetic",
                              "latency",        "dm642_model"};
   return kKeys;
+}
+
+const Keys& LandingSpotKeys() {
+  static const Keys kKeys = {
+      "background",      "evidence",        "cut",          "selection", "nuc", "required_radius_m",
+      "ground_height_m", "centre_at_nadir", "warmup_frames"};
+  return kKeys;
+}
+
+void ReadLandingSpot(const Map& m, bool thermal, perception::LandingSpotOptions& o) {
+  // A thermal camera corrects its fixed pattern and tracks a point grid.
+  if (thermal) {
+    o.nuc = true;
+    o.stabilizer.grid_step_px = 32;
+  }
+  ReadStabilizer(m, "stabilizer", o.stabilizer);
+  NucBlock nuc{o.nuc, o.nuc_options.mu, o.nuc_options.gate};
+  ReadFields(m, "nuc", kNucFields, nuc);
+  o.nuc = nuc.enabled;
+  o.nuc_options.mu = nuc.mu;
+  o.nuc_options.gate = nuc.gate;
+  Check(m, "nuc", o.nuc_options.Validate());
+  ReadFields(m, "background", kBackgroundFields, o.background);
+  Check(m, "background", o.background.Validate());
+  ReadFields(m, "evidence", kEvidenceFields, o.evidence);
+  Check(m, "evidence", o.evidence.Validate());
+  ReadFields(m, "cut", kCutFields, o.cut);
+  Check(m, "cut", o.cut.Validate());
+  ReadFields(m, "selection", kSelectionFields, o.selection);
+  Check(m, "selection", o.selection.Validate());
+  ReadFieldValues(m, std::span<const Field<LandingSpotOptions>>(kLandingSpotFields), o);
+  if (!m.self().failed() && !o.Validate().ok()) m.self().Fail(o.Validate().message());
 }
 
 const Keys& ColorBlobKeys() {

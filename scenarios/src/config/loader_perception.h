@@ -16,6 +16,14 @@ namespace uavtb::scenarios {
 const yaml_reader::Keys& LeaderMomentsKeys();
 // The colour-blob pipeline's own keys (besides the shared tracker and adapt).
 const yaml_reader::Keys& ColorBlobKeys();
+// The landing_spot pipeline's own keys (besides the stabilizer it shares
+// with leader_moments).
+const yaml_reader::Keys& LandingSpotKeys();
+
+// Reads the landing_spot keys of perception block `m` into `o`; a thermal
+// camera's pipeline starts with the non-uniformity correction on and the
+// stabiliser on a 32 px point grid.
+void ReadLandingSpot(const yaml_reader::Map& m, bool thermal, perception::LandingSpotOptions& o);
 
 // Reads the leader_moments keys of perception block `m` into `out`. A table
 // file (`db: PATH`, relative to `base_dir`) is loaded to check that its

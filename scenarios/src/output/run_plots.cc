@@ -1,5 +1,7 @@
 #include "run_plots.h"
 
+#include <algorithm>
+
 #include "uavtb/scenarios/output/plot.h"
 
 namespace uavtb::scenarios {
@@ -31,6 +33,29 @@ std::optional<double> Bound(const Scenario& s, const std::string& metric) {
   return std::nullopt;
 }
 
+// landing.png: each landing vehicle's height and the clearance of the
+// spot it sees and of the one it committed to.
+Status WriteLandingPlot(const Scenario& s, const Recorder& rec, const std::vector<double>& t,
+                        const std::filesystem::path& dir) {
+  PlotSpec p;
+  p.title = s.name + ": landing";
+  p.x_label = "time (s)";
+  p.y_label = "m";
+  p.shaded = Shades(s);
+  int i = 0;
+  for (const auto& c : s.controllers) {
+    if (c.formation_type()) continue;
+    p.series.push_back(
+        {c.vehicle + " height", t, rec.Series(c.vehicle + "_z"), kPalette[i % 5], 2});
+    p.series.push_back({c.vehicle + " spot clearance", t,
+                        rec.Series(c.vehicle + "_spot_clearance_m"), kPalette[(i + 1) % 5], 1});
+    p.series.push_back({c.vehicle + " committed spot clearance", t,
+                        rec.Series(c.vehicle + "_target_clearance_m"), kPalette[(i + 2) % 5], 1});
+    ++i;
+  }
+  return WritePlotPng(p, dir / "landing.png");
+}
+
 }  // namespace
 
 Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesystem::path& dir) {
@@ -45,6 +70,7 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
                            kPalette[i % 5], 2, false, true});
   }
   for (const auto& c : s.controllers) {
+    if (!c.formation_type()) continue;
     // The follower's estimate of its leader, in world coordinates.
     std::vector<double> ex = rec.Series(c.vehicle + "_est_leader_x"),
                         ey = rec.Series(c.vehicle + "_est_leader_y");
@@ -52,14 +78,18 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
         {c.vehicle + "'s estimate of leader", ex, ey, cv::Scalar(30, 30, 30), 1, true, false});
   }
   if (Status st = WritePlotPng(traj, dir / "trajectories.png"); !st.ok()) return st;
+  const auto t = rec.Series("t");
+  const bool formation = std::any_of(s.controllers.begin(), s.controllers.end(),
+                                     [](const ControllerConfig& c) { return c.formation_type(); });
+  if (!formation) return WriteLandingPlot(s, rec, t, dir);
 
   PlotSpec err;
   err.title = s.name + ": formation error";
   err.x_label = "time (s)";
   err.y_label = "error (m)";
   err.shaded = Shades(s);
-  const auto t = rec.Series("t");
   for (size_t i = 0; i < s.controllers.size(); ++i) {
+    if (!s.controllers[i].formation_type()) continue;
     const auto& f = s.controllers[i].vehicle;
     err.series.push_back(
         {f + " true error", t, rec.Series(f + "_formation_err"), kPalette[i % 5], 2});
@@ -74,6 +104,7 @@ Status WriteRunPlots(const Scenario& s, const Recorder& rec, const std::filesyst
   range.y_label = "range (m)";
   range.shaded = Shades(s);
   for (const auto& c : s.controllers) {
+    if (!c.formation_type()) continue;
     range.series.push_back(
         {c.vehicle + " true", t, rec.Series(c.vehicle + "_range_true"), kPalette[0], 2});
     range.series.push_back(

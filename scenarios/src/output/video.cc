@@ -48,11 +48,8 @@ void VideoRecorder::DrawZoomInset(const cv::Mat& image, const perception::Detect
               cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-Status VideoRecorder::Add(const render::Frame& frame, const perception::Detections& detections,
-                          const perception::LeaderEstimate* estimate,
-                          const render::ObjectLabel* truth) {
+Status VideoRecorder::Begin(const render::Frame& frame, cv::Mat& bgr) {
   // Infrared frames are grey; a dropped frame has no image and shows black.
-  cv::Mat bgr;
   if (frame.image.empty()) {
     bgr = cv::Mat::zeros(frame.camera_model.height(), frame.camera_model.width(), CV_8UC3);
   } else if (frame.image.channels() == 1) {
@@ -74,6 +71,41 @@ Status VideoRecorder::Add(const render::Frame& frame, const perception::Detectio
     writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 75);
   }
   bgr.copyTo(canvas_);
+  return Status::Ok();
+}
+
+Status VideoRecorder::AddLanding(const render::Frame& frame,
+                                 const perception::LandingSpotEstimate* spot) {
+  cv::Mat bgr;
+  if (Status st = Begin(frame, bgr); !st.ok()) return st;
+  const bool seen = spot && spot->found;
+  const cv::Scalar colour = seen && spot->accepted ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 140, 255);
+  if (seen) {
+    const cv::Point c(cvRound(spot->spot_px.x()), cvRound(spot->spot_px.y()));
+    cv::circle(canvas_, c, std::max(2, cvRound(spot->clearance_px)), colour, 2, cv::LINE_AA);
+    cv::drawMarker(canvas_, c, colour, cv::MARKER_CROSS, 12, 2);
+  }
+  char line[160];
+  if (seen) {
+    std::snprintf(line, sizeof line, "t %.2f s  spot %s, clearance %.1f m%s", ToSeconds(frame.stamp),
+                  spot->accepted ? "accepted" : "too small", spot->clearance_m,
+                  frame.valid ? "" : "  (frame dropped)");
+  } else {
+    std::snprintf(line, sizeof line, "t %.2f s  no spot%s", ToSeconds(frame.stamp),
+                  frame.valid ? "" : "  (frame dropped)");
+  }
+  cv::rectangle(canvas_, cv::Rect(0, 0, canvas_.cols, 28), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(canvas_, line, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55, colour, 1,
+              cv::LINE_AA);
+  writer_->write(canvas_);
+  return Status::Ok();
+}
+
+Status VideoRecorder::Add(const render::Frame& frame, const perception::Detections& detections,
+                          const perception::LeaderEstimate* estimate,
+                          const render::ObjectLabel* truth) {
+  cv::Mat bgr;
+  if (Status st = Begin(frame, bgr); !st.ok()) return st;
   if (truth && truth->in_view) {
     cv::rectangle(canvas_, truth->box, cv::Scalar(200, 200, 200), 1);
   }

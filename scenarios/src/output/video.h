@@ -21,10 +21,16 @@ class VideoRecorder {
   // Draws the overlays on a copy of the frame and appends it.
   Status Add(const render::Frame& frame, const perception::Detections& detections,
              const perception::LeaderEstimate* estimate, const render::ObjectLabel* truth);
+  // The landing pipeline's overlay instead: the spot and its clear disc
+  // (green when accepted, orange when not) and the clearance; `spot` null
+  // when the pipeline skipped the frame.
+  Status AddLanding(const render::Frame& frame, const perception::LandingSpotEstimate* spot);
   // Closes the file and renames it to its final name.
   Status Finish();
 
  private:
+  // The frame as BGR in canvas_, the writer open; false when it cannot be.
+  Status Begin(const render::Frame& frame, cv::Mat& bgr);
   void DrawZoomInset(const cv::Mat& image, const perception::Detections& detections,
                      const render::ObjectLabel* truth);
 

@@ -196,12 +196,18 @@ void VideoStage::Connect(Wiring& wiring) {
   truth_ = wiring.Reads<FrameTruth>(stats_.full_name + "/truth");
   estimate_ = wiring.ReadsOptional<perception::LeaderEstimate>(stats_.full_name + "/estimate");
   detections_ = wiring.ReadsOptional<perception::Detections>(stats_.full_name + "/detections");
+  landing_ =
+      wiring.ReadsOptional<perception::LandingSpotEstimate>(stats_.full_name + "/landing_spot");
 }
 
 Status VideoStage::Step(Tick now, StageTimer&) {
   const render::Frame* frame = frame_->Latest(now);
   const FrameTruth* truth = truth_->Latest(now);
   if (frame == nullptr || truth == nullptr) return Status::Ok();
+  if (stats_.has_pipeline && !stats_.config->perception->leader()) {
+    const perception::LandingSpotEstimate* e = landing_->Newest();
+    return Internal(video_.AddLanding(*frame, e && e->stamp == now ? e : nullptr));
+  }
   static const perception::Detections kNone;
   const perception::Detections* detections = detections_->Latest(now);
   // The estimate of this frame (none when the pipeline skipped it).

@@ -117,6 +117,7 @@ class VideoStage final : public Stage {
   Channel<FrameTruth>* truth_ = nullptr;
   Channel<perception::LeaderEstimate>* estimate_ = nullptr;
   Channel<perception::Detections>* detections_ = nullptr;
+  Channel<perception::LandingSpotEstimate>* landing_ = nullptr;  // a landing_spot camera
 };
 
 }  // namespace uavtb::scenarios

@@ -13,11 +13,14 @@
 //   <vehicle>/setpoint             VelocityCommand    controller -> autopilot
 //   <vehicle>/formation            FormationStatus    controller -> observers
 //   <vehicle>/path                 PathCommand        events -> autopilot
+//   <vehicle>/<camera>/landing_spot  LandingSpotEstimate  landing pipeline -> landing controller
+//   <vehicle>/landing              LandingStatus      landing controller -> recorder, observers
 #pragma once
 
 #include <vector>
 
 #include "uavtb/control/formation_controller.h"
+#include "uavtb/control/landing_controller.h"
 #include "uavtb/core/tick.h"
 #include "uavtb/perception/messages.h"
 #include "uavtb/render/frame.h"
@@ -42,6 +45,16 @@ struct FormationStatus {
   bool has_estimate = false;          // false: it had none (leader unknown)
   control::VelocityCommand command;
   double dt_s = 0;  // its period
+};
+
+// What a landing controller saw and commanded at one of its ticks.
+struct LandingStatus {
+  Tick stamp = 0;
+  perception::LandingSpotEstimate spot;  // the estimate it used
+  bool has_estimate = false;
+  control::LandingCommand command;
+  int aborts = 0;  // relocations so far
+  bool forced = false;
 };
 
 // A new path for a vehicle's autopilot (a path_change event).

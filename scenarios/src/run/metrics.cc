@@ -106,6 +106,40 @@ std::vector<MetricValue> MetricsAccumulator::Finish() const {
   };
 }
 
+std::vector<MetricValue> LandingMetrics::Finish() const {
+  const bool landed = !std::isnan(touchdown_s);
+  return {
+      {"landing_success", landed && touchdown_clearance_m >= kSuccessClearanceM ? 1.0 : 0.0},
+      {"touchdown_clearance_m", touchdown_clearance_m},
+      {"time_to_decision_s", decision_s},
+      {"time_to_touchdown_s", touchdown_s},
+      {"landing_aborts", static_cast<double>(aborts)},
+      {"landing_forced", forced ? 1.0 : 0.0},
+  };
+}
+
+std::vector<MetricValue> WorstLanding(const std::vector<const LandingMetrics*>& landings) {
+  std::vector<MetricValue> out;
+  for (const LandingMetrics* l : landings) {
+    const std::vector<MetricValue> m = l->Finish();
+    if (out.empty()) {
+      out = m;
+      continue;
+    }
+    for (size_t i = 0; i < m.size(); ++i) {
+      double& v = out[i].value;
+      const bool lower_is_worse =
+          m[i].name == "landing_success" || m[i].name == "touchdown_clearance_m";
+      if (std::isnan(v) || std::isnan(m[i].value)) {
+        v = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        v = lower_is_worse ? std::min(v, m[i].value) : std::max(v, m[i].value);
+      }
+    }
+  }
+  return out;
+}
+
 std::vector<MetricValue> WorstOf(const std::vector<MetricsAccumulator>& followers) {
   std::vector<MetricValue> out;
   for (const auto& f : followers) {

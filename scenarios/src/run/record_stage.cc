@@ -32,6 +32,13 @@ std::vector<std::string> TimeseriesColumns(const Scenario& s) {
     for (const char* k : {"_x", "_y", "_z", "_vx", "_vy", "_vz", "_yaw"}) c.push_back(v.name + k);
   }
   for (const auto& ctl : s.controllers) {
+    if (!ctl.formation_type()) {
+      for (const char* k : {"_landing_mode", "_spot_x", "_spot_y", "_spot_clearance_m",
+                            "_target_clearance_m", "_cmd_vx", "_cmd_vy", "_cmd_vz"}) {
+        c.push_back(ctl.vehicle + k);
+      }
+      continue;
+    }
     for (const char* k : {"_true_rel_x",
                           "_true_rel_y",
                           "_true_rel_z",
@@ -69,15 +76,39 @@ RecordStage::RecordStage(const Scenario& s, const sim::World& world, Tick period
       metrics_(metrics),
       recorder_(recorder) {
   for (const auto& c : s.controllers) {
-    followers_.push_back({&c, world.VehicleIndex(c.vehicle), world.VehicleIndex(c.leader)});
+    const int leader = c.formation_type() ? world.VehicleIndex(c.leader) : -1;
+    followers_.push_back({&c, world.VehicleIndex(c.vehicle), leader});
   }
 }
 
 void RecordStage::Connect(Wiring& wiring) {
   for (Follower& f : followers_) {
-    f.status = wiring.Reads<FormationStatus>(f.config->vehicle + "/formation");
+    if (f.config->formation_type()) {
+      f.status = wiring.Reads<FormationStatus>(f.config->vehicle + "/formation");
+    } else {
+      f.landing = wiring.Reads<LandingStatus>(f.config->vehicle + "/landing");
+    }
     f.nav = wiring.Reads<VehicleState>(f.config->vehicle + "/nav");
   }
+}
+
+// A landing controller's columns: its mode, the spot it sees and the
+// clearances, its command.
+void RecordStage::AddLanding(const Follower& fw, Tick now, std::vector<double>& row) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const LandingStatus* st = fw.landing->Latest(now);
+  if (st == nullptr) {
+    row.insert(row.end(), 8, nan);
+    return;
+  }
+  const bool seen = st->has_estimate && st->spot.found;
+  const Vec3& v = st->command.v_world;
+  row.insert(
+      row.end(),
+      {static_cast<double>(st->command.mode), seen ? st->spot.spot_world.x() : nan,
+       seen ? st->spot.spot_world.y() : nan, seen ? st->spot.clearance_m : nan,
+       st->has_estimate && st->spot.target_clearance_m >= 0 ? st->spot.target_clearance_m : nan,
+       v.x(), v.y(), v.z()});
 }
 
 Status RecordStage::Step(Tick now, StageTimer&) {
@@ -90,6 +121,10 @@ Status RecordStage::Step(Tick now, StageTimer&) {
   }
   for (size_t k = 0; k < followers_.size(); ++k) {
     const Follower& fw = followers_[k];
+    if (!fw.config->formation_type()) {
+      AddLanding(fw, now, row);
+      continue;
+    }
     const VehicleState f = world_.TrueState(fw.vehicle), l = world_.TrueState(fw.leader);
     const Vec3 rel_true = l.p_world - f.p_world;
     // Before the controller's first tick: no estimate, no command.

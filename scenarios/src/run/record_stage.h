@@ -1,7 +1,8 @@
 // The recorder: at output.record_rate_hz, one timeseries.csv row (every
 // vehicle's true state; per follower its true and estimated relative
-// position, track, range, leader heading, formation error and command), and
-// the formation and heading metrics from ground truth.
+// position, track, range, leader heading, formation error and command; per
+// landing vehicle its mode, spot, clearances and command), and the formation
+// and heading metrics from ground truth.
 #pragma once
 
 #include <string>
@@ -28,9 +29,11 @@ class RecordStage final : public Stage {
   struct Follower {
     const ControllerConfig* config;
     int vehicle, leader;
-    Channel<FormationStatus>* status = nullptr;
+    Channel<FormationStatus>* status = nullptr;  // formation controllers
+    Channel<LandingStatus>* landing = nullptr;   // landing controllers
     Channel<VehicleState>* nav = nullptr;
   };
+  void AddLanding(const Follower& fw, Tick now, std::vector<double>& row) const;
   const Scenario& s_;
   const sim::World& world_;
   std::vector<MetricsAccumulator>& metrics_;

@@ -29,7 +29,7 @@ namespace {
 void RemovePreviousOutputs(const std::filesystem::path& dir) {
   std::error_code ec;
   for (const char* f : {"report.json", "timing.json", "timeseries.csv", "injections.jsonl",
-                        "trajectories.png", "formation_error.png", "range.png"}) {
+                        "trajectories.png", "formation_error.png", "range.png", "landing.png"}) {
     std::filesystem::remove(dir / f, ec);
   }
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
@@ -118,7 +118,20 @@ StatusOr<RunResult> RunScenario(const Scenario& s, const RunOptions& opt) {
   }
   progress.Done();
 
-  result.metrics = WorstOf(run.metrics);
+  // The formation metrics of the formation controllers, the landing
+  // metrics of the landing ones.
+  std::vector<MetricsAccumulator> followers;
+  std::vector<const LandingMetrics*> landings;
+  for (size_t k = 0; k < s.controllers.size(); ++k) {
+    if (s.controllers[k].formation_type()) {
+      followers.push_back(run.metrics[k]);
+    } else {
+      landings.push_back(&run.landing[k]);
+    }
+  }
+  // A run with landing controllers only has no formation to report.
+  if (!followers.empty() || landings.empty()) result.metrics = WorstOf(followers);
+  for (const MetricValue& m : WorstLanding(landings)) result.metrics.push_back(m);
   result.expectations = CheckExpectations(s.expectations, result.metrics);
   result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                               [](const ExpectationResult& e) { return e.pass; });

@@ -386,6 +386,32 @@ TEST(LandingSpotFinderTest, ThermalPathCorrectsThePatternAndFindsTheWalker) {
   EXPECT_GT(finder.stage_ms()[static_cast<int>(LandingStage::kNuc)], 0.0);
 }
 
+TEST(LandingSpotFinderTest, ABlindCameraNeverReportsFreeGround) {
+  // Black frames cannot be registered: no spot, ever. Textured ones give a
+  // spot from the tenth registered frame on, and a black frame between
+  // restarts the count.
+  LandingSpotFinder finder({});
+  render::Frame frame;
+  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
+  VehicleState nav;
+  nav.p_world = Vec3(0, 0, 30);
+  frame.image = cv::Mat(kFrameHeight, kFrameWidth, CV_8UC1, cv::Scalar(0));
+  for (int k = 0; k < 30; ++k) EXPECT_FALSE(finder.Process(frame, nav).found) << k;
+  const cv::Mat texture = AerialTexture(47);
+  cv::Matx33d H = cv::Matx33d::eye();
+  const auto textured = [&] {
+    H = Translation(0.5, 0.2) * H;
+    frame.image = FrameThrough(texture, H);
+    return finder.Process(frame, nav);
+  };
+  EXPECT_FALSE(textured().found);  // the first: nothing to register against
+  for (int k = 1; k < 10; ++k) EXPECT_FALSE(textured().found) << k;
+  EXPECT_TRUE(textured().found);
+  frame.image = cv::Mat(kFrameHeight, kFrameWidth, CV_8UC1, cv::Scalar(0));
+  EXPECT_FALSE(finder.Process(frame, nav).found);
+  for (int k = 0; k < 10; ++k) EXPECT_FALSE(textured().found) << k;
+}
+
 TEST(LandingSpotOptionsTest, DefaultsAreThePapersAndValid) {
   const LandingSpotOptions o;
   EXPECT_TRUE(o.Validate().ok());

@@ -270,6 +270,99 @@ TEST_F(LoaderTest, FirstErrorWins) {
   EXPECT_EQ(Error(text), "s.yaml:2: key 'duration': duration must be > 0, got -1");
 }
 
+// A landing vehicle: the landing_spot pipeline on a belly camera and a
+// landing controller; the line numbers below refer to it.
+constexpr char kLanding[] = R"(name: land
+duration: 30
+world: world.xml
+vehicle_template: quad.xml
+vehicles:
+  - name: uav
+    start: {position: [0, 0, 30]}
+cameras:
+  - name: belly
+    vehicle: uav
+    mount: {rpy_deg: [0, -90, 0]}
+    perception:
+      pipeline: landing_spot
+      cut: {tau: 10, lambda: 3}
+      selection: {history: 8}
+controllers:
+  - type: landing
+    vehicle: uav
+    camera: belly
+    landing: {descend_speed: 0.5, abort_radius_m: 2}
+expectations:
+  - {metric: landing_success, min: 1}
+)";
+
+std::string Landing(const std::string& from, const std::string& to) {
+  std::string text = kLanding;
+  const std::size_t pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+TEST_F(LoaderTest, LandingPipelineAndControllerLoadWithTheirOptions) {
+  const StatusOr<Scenario> s = Load(kLanding);
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  const PerceptionConfig& p = *s.value().cameras[0].perception;
+  EXPECT_EQ(p.pipeline, "landing_spot");
+  EXPECT_TRUE(p.target.empty());
+  EXPECT_EQ(p.landing_spot.cut.tau, 10);
+  EXPECT_EQ(p.landing_spot.cut.lambda, 3);
+  EXPECT_EQ(p.landing_spot.selection.history, 8);
+  // The paper's tracking by default, and no thermal correction on an RGB camera.
+  EXPECT_EQ(p.landing_spot.stabilizer.corner_response, perception::CornerResponse::kHarris);
+  EXPECT_FALSE(p.landing_spot.nuc);
+  const ControllerConfig& c = s.value().controllers[0];
+  EXPECT_EQ(c.type, "landing");
+  EXPECT_FALSE(c.formation_type());
+  EXPECT_EQ(c.landing.descend_speed, 0.5);
+  EXPECT_EQ(c.landing.abort_radius_m, 2);
+}
+
+TEST_F(LoaderTest, ThermalLandingCamerasCorrectTheirPattern) {
+  const StatusOr<Scenario> s = Load(Landing("    mount: {rpy_deg: [0, -90, 0]}\n",
+                                            "    mount: {rpy_deg: [0, -90, 0]}\n    mode: ir\n"));
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  const perception::LandingSpotOptions& o = s.value().cameras[0].perception->landing_spot;
+  EXPECT_TRUE(o.nuc);
+  EXPECT_EQ(o.stabilizer.grid_step_px, 32);
+}
+
+TEST_F(LoaderTest, BadLandingBlocksNameTheirKey) {
+  EXPECT_EQ(Error(Landing("      cut: {tau: 10, lambda: 3}\n",
+                          "      cut: {tau: 10, lambda: 3}\n      detector: {h_min: 3}\n")),
+            "s.yaml:15: key 'cameras[0].perception.detector': key 'detector' is not used by "
+            "pipeline landing_spot");
+  EXPECT_EQ(Error(Landing("      cut: {tau: 10, lambda: 3}\n", "      cut: {tau: 10, lamda: 3}\n")),
+            "s.yaml:14: key 'cameras[0].perception.cut.lamda': unknown key 'lamda' (did you mean "
+            "'lambda'?)");
+  EXPECT_EQ(Error(Landing("abort_radius_m: 2}", "abort_radius_m: 3}")),
+            "s.yaml:20: key 'controllers[0].landing': landing.abort_radius_m (3) must be less than "
+            "the pipeline's required_radius_m (3)");
+  EXPECT_EQ(Error(Landing("    camera: belly\n    landing:",
+                          "    camera: belly\n    gains: {kp: 1}\n    landing:")),
+            "s.yaml:20: key 'controllers[0].gains': key 'gains' is not used by controller type "
+            "landing");
+  EXPECT_EQ(
+      Error(Landing("    landing: {descend_speed: 0.5, abort_radius_m: 2}\n",
+                    "    landing: {descend_speed: 0, abort_radius_m: 2}\n")),
+      "s.yaml:20: key 'controllers[0].landing.descend_speed': descend_speed must be > 0, got 0");
+}
+
+TEST_F(LoaderTest, LandingControllerNeedsALandingCamera) {
+  // A camera with a leader pipeline cannot feed a landing controller.
+  std::string text = kValid;
+  Replace(text, "  - type: formation\n    vehicle: follower\n    camera: nose\n",
+          "  - type: landing\n    vehicle: follower\n    camera: nose\n");
+  const std::string message = Error(text);
+  EXPECT_NE(message.find("has no perception block with pipeline landing_spot"), std::string::npos)
+      << message;
+}
+
 TEST_F(LoaderTest, StabilizerVariantsAreReadByName) {
   const StatusOr<Scenario> s =
       Load(Valid("      target: leader\n",

@@ -136,11 +136,13 @@ TEST(ShippedScenariosTest, BlackoutCoversTheNoseCameraAndExpectsTheTrackLost) {
 
 TEST(KnownMetricsTest, ListsTheDocumentedMetricsOnce) {
   const std::vector<std::string>& m = KnownMetrics();
-  EXPECT_EQ(m.size(), 9u);
+  EXPECT_EQ(m.size(), 15u);
   for (const char* name :
        {"formation_error_rms", "formation_error_max", "longest_lost_s", "time_lost_s",
         "time_tracked_fraction", "range_error_rms", "bearing_error_rms_deg",
-        "final_formation_error", "turn_detection_delay_s"}) {
+        "final_formation_error", "turn_detection_delay_s", "landing_success",
+        "touchdown_clearance_m", "time_to_decision_s", "time_to_touchdown_s", "landing_aborts",
+        "landing_forced"}) {
     EXPECT_EQ(std::count(m.begin(), m.end(), name), 1) << name;
   }
   const std::string docs = ReadFile(kSourceDir / "docs" / "scenarios.md");
@@ -165,7 +167,8 @@ TEST(OptionTablesTest, CoverEveryOptionsField) {
   EXPECT_EQ(sizeof(sim::WindOptions), sizeof(Vec3) + 3 * sizeof(double)) << "WindOptions" << kHint;
   EXPECT_EQ(sizeof(perception::NoiseAdaptOptions), 5 * sizeof(double))  // bool + padding, 4 doubles
       << "NoiseAdaptOptions" << kHint;
-  EXPECT_EQ(sizeof(perception::FigureGroundOptions), 10 * sizeof(double))  // 9 doubles, int + padding
+  EXPECT_EQ(sizeof(perception::FigureGroundOptions),
+            10 * sizeof(double))  // 9 doubles, int + padding
       << "FigureGroundOptions" << kHint;
   // Injector options (option_fields.h and docs/injectors.md).
   EXPECT_EQ(sizeof(render::GaussianNoiseOptions), 2 * sizeof(double));

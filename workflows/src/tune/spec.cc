@@ -94,7 +94,8 @@ StatusOr<TuneSpec> LoadTuneSpec(const fs::path& path) {
           return s.status();
         } else {
           spec.scenario = s.value();
-          if (spec.scenario.controllers.empty()) {
+          if (spec.scenario.controllers.empty() ||
+              !spec.scenario.controllers.front().formation_type()) {
             m->Get("scenario")->Fail("the scenario has no formation controller to tune");
           }
         }

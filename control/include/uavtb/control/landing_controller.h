@@ -2,9 +2,10 @@
 // landing-spot pipeline chooses (perception/landing/), from its estimates
 // and the vehicle's navigation alone. A state machine:
 //
-//   HOVER_EVAL  hold the hover point until the pipeline's spot has been
-//               accepted for `accept_frames` consecutive estimates within
-//               `stable_m` of each other; that spot is committed.
+//   HOVER_EVAL  hold the hover point until, after `min_eval_s`, the
+//               pipeline's spot has been accepted for `accept_frames`
+//               consecutive estimates within `stable_m` of each other; that
+//               spot is committed.
 //               Nothing within `search_after_s`: SEARCH.
 //   TRANSLATE   fly level to above the spot (at most `translate_speed`),
 //               still watching it; arrived within `arrive_m`: DESCEND.
@@ -18,7 +19,11 @@
 //               taken again).
 //   COMMIT      below `commit_height_m`: sink on, no more aborts (the
 //               camera sees too little of the ground to judge).
-//   TOUCHDOWN   at `touchdown_height_m`: zero command; final.
+//   TOUCHDOWN   at `touchdown_height_m`, or when the vehicle has stopped
+//               sinking (|v_z| below `landed_speed` for `landed_s` while
+//               commanded down: the land detector, since a navigation
+//               height can be off by a metre or more): the command holds
+//               it down at `forced_speed`; final.
 //   SEARCH      a square spiral of `search_legs` legs, the n-th of
 //               ceil(n / 2) `search_leg_m`, flown at translate_speed while
 //               the pipeline keeps evaluating: an accepted, stable spot
@@ -44,6 +49,9 @@
 namespace uavtb::control {
 
 struct LandingOptions {
+  // HOVER_EVAL counts no estimate before this long (chosen: 2 / alpha
+  // frames at 10 Hz, for the background model to settle).
+  double min_eval_s = 2.0;
   int accept_frames = 5;         // N consecutive accepted estimates (chosen)
   double stable_m = 1.0;         // ... whose ground points agree within this (chosen)
   double search_after_s = 20.0;  // T_search (chosen)
@@ -56,6 +64,8 @@ struct LandingOptions {
   double relocate_climb_m = 5.0;
   double commit_height_m = 1.5;
   double touchdown_height_m = 0.15;
+  double landed_speed = 0.15;  // m/s (chosen)
+  double landed_s = 1.0;       // s (chosen)
   int search_legs = 8;         // K
   double search_leg_m = 20.0;  // one camera footprint at the hover height (chosen)
   double forced_speed = 0.3;   // m/s
@@ -111,7 +121,8 @@ struct LandingState {
   bool has_best = false;
   Vec3 best = Vec3::Zero();
   double best_clearance_m = 0;
-  bool forced = false;  // touched down through FORCED
+  bool forced = false;    // touched down through FORCED
+  Tick still_since = -1;  // COMMIT/FORCED: since when it stopped sinking; -1 sinking
 };
 
 LandingCommand ComputeLanding(const LandingOptions& options, const LandingInput& input,

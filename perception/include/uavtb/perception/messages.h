@@ -52,9 +52,12 @@ struct LandingSpotEstimate {
   bool accepted = false;           // clearance_m >= the pipeline's required radius
   Vec3 spot_world = Vec3::Zero();  // the spot's ground point (world frame)
   double clearance_m = 0;          // its free radius
-  // This frame's free radius (not the average over frames) around the
-  // expected target, the controller's committed spot, re-projected into
-  // the frame; < 0 when none was given or it lies outside the view.
+  Vec2 spot_px = Vec2::Zero();     // the spot in the frame (for overlays)
+  double clearance_px = 0;
+  // This frame's distance (not the average over frames) from the expected
+  // target, the controller's committed spot re-projected into the frame, to
+  // the nearest obstacle in view; < 0 when none was given or it lies
+  // outside the view.
   double target_clearance_m = -1;
 };
 

@@ -11,9 +11,11 @@
 
 #include "uavtb/control/formation_controller.h"
 #include "uavtb/control/gimbal.h"
+#include "uavtb/control/landing_controller.h"
 #include "uavtb/control/leader_select.h"
 #include "uavtb/control/radio_link.h"
 #include "uavtb/core/types.h"
+#include "uavtb/perception/landing/landing_spot.h"
 #include "uavtb/perception/pipeline/leader_moments_pipeline.h"
 #include "uavtb/perception/pipeline/pipeline.h"
 #include "uavtb/render/inject/lens_distortion.h"
@@ -73,11 +75,15 @@ struct LeaderMomentsConfig {
 };
 
 struct PerceptionConfig {
-  std::string pipeline = "color_blob";  // color_blob | leader_moments
+  std::string pipeline = "color_blob";  // color_blob | leader_moments | landing_spot
   double latency_ms = 30.0;             // declared compute latency
-  std::string target;                   // vehicle the pipeline looks for (labels/metrics only)
+  // Vehicle the pipeline looks for (labels/metrics only); empty for
+  // landing_spot, which looks for ground.
+  std::string target;
   perception::ColorBlobPipelineOptions color_blob;
   LeaderMomentsConfig leader_moments;
+  perception::LandingSpotOptions landing_spot;
+  bool leader() const { return pipeline != "landing_spot"; }
 };
 
 // The options of one injector type (docs/injectors.md); the alternative held
@@ -112,8 +118,8 @@ struct CameraConfig {
 };
 
 struct ControllerConfig {
-  std::string type = "formation";
-  std::string vehicle;  // the vehicle it flies
+  std::string type = "formation";  // formation | landing
+  std::string vehicle;             // the vehicle it flies
   std::string
       camera;  // camera whose perception feeds it ("nose" on that vehicle); empty: radio only
   std::string leader;  // the vehicle it follows (the camera's target, or the radio's sender)
@@ -123,6 +129,8 @@ struct ControllerConfig {
   control::LeaderSource source = control::LeaderSource::kVision;
   std::optional<control::RadioOptions> radio;    // required unless source is vision
   std::optional<control::GimbalOptions> gimbal;  // steers `camera` towards the expected leader
+  control::LandingOptions landing;               // type landing
+  bool formation_type() const { return type == "formation"; }
   int line = 0;
 };
 

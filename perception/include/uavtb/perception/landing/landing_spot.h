@@ -36,8 +36,9 @@ namespace uavtb::perception {
 // The paper's tracking: Harris (k = 0.04) corners, the 150 strongest at
 // least 40 px apart, tracks kept and re-detected below 100 good tracks or
 // every 20 frames, the inliers refitted by the normalised DLT. "The
-// strongest" sets no relative floor: quality_level 1e-4 only drops flat
-// ground. The rest as the stabiliser's defaults.
+// strongest" sets no relative floor: Harris' response spans many decades
+// (a roof's corners against grass), so quality_level is 1e-6. The rest as
+// the stabiliser's defaults.
 StabilizerOptions LandingStabilizerOptions();
 
 struct LandingSpotOptions {
@@ -52,7 +53,12 @@ struct LandingSpotOptions {
   ObstacleCutOptions cut;
   SpotSelectionOptions selection;
   double required_radius_m = 3.0;  // r_req, the paper's
-  double ground_height_m = 0.0;    // the ground's z (world) below the vehicle
+  // No spot is reported before this many consecutive registered frames: the
+  // background needs them to tell obstacles from ground (chosen: 1 / alpha).
+  // A frame the stabiliser cannot register (textureless, black) restarts
+  // the count, so a blind camera never reports free ground.
+  int warmup_frames = 10;
+  double ground_height_m = 0.0;  // the ground's z (world) below the vehicle
   // c: the image centre, or the nadir (where the navigation attitude says
   // straight down meets the image; the centre when it lies outside).
   bool centre_at_nadir = false;
@@ -65,7 +71,7 @@ const char* LandingStageName(LandingStage stage);
 
 struct LandingSpot {
   Tick stamp = 0;
-  bool found = false;     // some free ground in view
+  bool found = false;     // some free ground in view, after the warm-up
   bool accepted = false;  // clearance_m >= required_radius_m
   cv::Point2d spot_px;    // frame pixels
   double clearance_px = 0;
@@ -73,8 +79,10 @@ struct LandingSpot {
   // The spot's ground point (world): the camera ray through it meeting the
   // ground plane, from the navigation estimate; unset when the ray misses.
   std::optional<Vec3> ground_world;
-  // This frame's free radius (m) at the expected target re-projected into
-  // the frame; < 0 without one or when it lies outside the view.
+  // This frame's distance (m) from the expected target, re-projected into
+  // the frame, to the nearest obstacle in view (the view's border does not
+  // count; the frame's diagonal when there is none); < 0 without a target
+  // or when it lies outside the view.
   double target_clearance_m = -1;
   cv::Mat obstacle_mask;  // CV_8UC1 on the cut's grid, 255 = obstacle
   cv::Mat mean_distance;  // D-bar, CV_32FC1, grid pixels
@@ -102,7 +110,7 @@ class LandingSpotFinder {
 
  private:
   double TargetClearancePx(const render::CameraModel& camera, const VehicleState& nav,
-                           const Vec3& target) const;
+                           const cv::Mat& mask, const Vec3& target) const;
 
   LandingSpotOptions opt_;
   std::unique_ptr<Stabilizer> stabilizer_;
@@ -110,6 +118,7 @@ class LandingSpotFinder {
   RunningGaussianBackground background_;
   SpotSelector selector_;
   std::array<double, kLandingStageCount> stage_ms_{};
+  int registered_run_ = 0;  // consecutive registered frames
   cv::Mat grey_, corrected_, corrected8_;
 };
 

@@ -58,9 +58,6 @@ class SpotSelector {
 
   // D-bar of the last Update, in mask pixels (CV_32FC1).
   const cv::Mat& mean_distance() const { return mean_; }
-  // The last Update's own free-space distance (not averaged), mask pixels;
-  // empty before the first.
-  cv::Mat last_distance() const { return maps_.empty() ? cv::Mat() : maps_.front().distance; }
 
  private:
   struct Map {

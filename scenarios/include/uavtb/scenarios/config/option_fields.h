@@ -5,6 +5,7 @@
 #pragma once
 
 #include "uavtb/control/formation_controller.h"
+#include "uavtb/control/landing_controller.h"
 #include "uavtb/perception/pipeline/pipeline.h"
 #include "uavtb/render/inject/lens_distortion.h"
 #include "uavtb/render/inject/motion_blur.h"
@@ -174,6 +175,30 @@ inline constexpr Field<FormationOptions> kLimitFields[] = {
 };
 inline constexpr Field<FormationOptions> kLostFields[] = {
     {"hold_s", &FormationOptions::lost_hold_s, kNonNegative},
+};
+
+using control::LandingOptions;
+inline constexpr Field<LandingOptions> kLandingFields[] = {
+    {"min_eval_s", &LandingOptions::min_eval_s, kNonNegative},
+    {"accept_frames", &LandingOptions::accept_frames, Closed(1, 1000)},
+    {"stable_m", &LandingOptions::stable_m, kNonNegative},
+    {"search_after_s", &LandingOptions::search_after_s, kNonNegative},
+    {"translate_speed", &LandingOptions::translate_speed, kPositive},
+    {"arrive_m", &LandingOptions::arrive_m, kPositive},
+    {"descend_speed", &LandingOptions::descend_speed, kPositive},
+    {"abort_radius_m", &LandingOptions::abort_radius_m, kNonNegative},
+    {"abort_frames", &LandingOptions::abort_frames, Closed(1, 1000)},
+    {"relocate_below_m", &LandingOptions::relocate_below_m, kNonNegative},
+    {"relocate_climb_m", &LandingOptions::relocate_climb_m, kNonNegative},
+    {"commit_height_m", &LandingOptions::commit_height_m, kNonNegative},
+    {"touchdown_height_m", &LandingOptions::touchdown_height_m, kNonNegative},
+    {"landed_speed", &LandingOptions::landed_speed, kNonNegative},
+    {"landed_s", &LandingOptions::landed_s, kNonNegative},
+    {"search_legs", &LandingOptions::search_legs, Closed(0, 1000)},
+    {"search_leg_m", &LandingOptions::search_leg_m, kPositive},
+    {"forced_speed", &LandingOptions::forced_speed, kPositive},
+    {"kp", &LandingOptions::kp, kPositive},
+    {"ground_height_m", &LandingOptions::ground_height_m},
 };
 
 using render::GaussianNoiseOptions;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <vector>
 
 #include "uavtb/perception/messages.h"
@@ -71,6 +72,25 @@ class MetricsAccumulator {
   long range_n_ = 0, bearing_n_ = 0;
   TurnDetector turns_;
 };
+
+// What a landing controller achieved, judged from ground truth
+// (docs/landing.md): NaN where it never got there.
+struct LandingMetrics {
+  // A touchdown succeeds with at least this true clearance (the 2 m).
+  static constexpr double kSuccessClearanceM = 2.0;
+  double decision_s = std::numeric_limits<double>::quiet_NaN();  // first commit
+  double touchdown_s = std::numeric_limits<double>::quiet_NaN();
+  double touchdown_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  int aborts = 0;
+  bool forced = false;
+  // landing_success (1 or 0), touchdown_clearance_m, time_to_decision_s,
+  // time_to_touchdown_s, landing_aborts, landing_forced.
+  std::vector<MetricValue> Finish() const;
+};
+
+// The worst of several landings (least success and clearance, most time
+// and aborts); none: no values.
+std::vector<MetricValue> WorstLanding(const std::vector<const LandingMetrics*>& landings);
 
 // Combines per-follower metrics: the worst follower decides (largest error
 // and lost time, smallest tracked fraction). A metric without samples is NaN

@@ -1,0 +1,85 @@
+// The stages of a landing vehicle (docs/landing.md): the landing-spot
+// pipeline on its camera, the landing controller, and the observer that
+// judges the touchdown from ground truth.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "build/builder.h"
+#include "run/messages.h"
+#include "uavtb/perception/landing/landing_spot.h"
+#include "uavtb/scenarios/run/stage.h"
+
+namespace uavtb::scenarios {
+
+// The landing-spot pipeline on one camera: reads <camera>/frame, the
+// vehicle's <vehicle>/nav and the controller's committed spot
+// (<camera>/prior); writes <camera>/landing_spot after the camera's
+// latency.
+class LandingPipelineStage final : public Stage {
+ public:
+  LandingPipelineStage(CameraStats& stats, const perception::LandingSpotOptions& options);
+  void Connect(Wiring& wiring) override;
+  Status Step(Tick now, StageTimer& timer) override;
+
+ private:
+  CameraStats& stats_;
+  perception::LandingSpotFinder finder_;
+  Channel<render::Frame>* frame_ = nullptr;
+  Channel<VehicleState>* nav_ = nullptr;
+  Channel<perception::TargetPrior>* prior_ = nullptr;
+  Channel<perception::LandingSpotEstimate>* spot_ = nullptr;
+  Tick last_available_ = 0;
+};
+
+// The landing controller (control/landing_controller.h): from the vehicle's
+// navigation estimate and <camera>/landing_spot, a velocity setpoint
+// (<vehicle>/setpoint), the committed spot for the pipeline
+// (<camera>/prior) and what it did (<vehicle>/landing).
+class LandingControlStage final : public Stage {
+ public:
+  LandingControlStage(const ControllerConfig& c, Tick period);
+  void Connect(Wiring& wiring) override;
+  Status Step(Tick now, StageTimer& timer) override;
+
+ private:
+  const ControllerConfig& c_;
+  control::LandingState state_;
+  int aborts_ = 0;
+  Channel<VehicleState>* nav_ = nullptr;
+  Channel<perception::LandingSpotEstimate>* spot_ = nullptr;
+  Channel<control::VelocityCommand>* setpoint_ = nullptr;
+  Channel<perception::TargetPrior>* prior_ = nullptr;
+  Channel<LandingStatus>* status_ = nullptr;
+};
+
+// Judges a landing from ground truth, per control period: when the
+// controller first commits (time to decision), each abort, and the
+// touchdown (the vehicle's true height within kGroundContactM of the
+// ground, no longer sinking): the time, and the true clearance, the
+// horizontal distance from the vehicle to the nearest actor (people, cars,
+// structures) less its footprint's radius. Static structure in the world
+// file does not count.
+class LandingObserverStage final : public Stage {
+ public:
+  // The quadrotor's body origin rests 0.17 m above the ground.
+  static constexpr double kGroundContactM = 0.3;
+  LandingObserverStage(const Scenario& s, const sim::World& world, const ControllerConfig& c,
+                       Tick period, LandingMetrics& metrics);
+  void Connect(Wiring& wiring) override;
+  Status Step(Tick now, StageTimer& timer) override;
+
+ private:
+  double TrueClearance(const Vec3& p) const;
+
+  const Scenario& s_;
+  const sim::World& world_;
+  const ControllerConfig& c_;
+  int vehicle_;
+  LandingMetrics& metrics_;
+  Channel<LandingStatus>* status_ = nullptr;
+};
+
+}  // namespace uavtb::scenarios
