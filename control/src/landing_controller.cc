@@ -82,6 +82,10 @@ Vec3 SpiralCorner(const LandingOptions& o, const Vec3& centre, int legs_done) {
 
 }  // namespace
 
+const char* LandingPolicyName(LandingPolicy policy) {
+  return policy == LandingPolicy::kStraightDown ? "straight_down" : "spot_selection";
+}
+
 const char* LandingModeName(LandingMode mode) {
   switch (mode) {
     case LandingMode::kHoverEval:
@@ -169,6 +173,10 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
     case LandingMode::kHoverEval: {
       const bool settled = static_cast<double>(in.now - s.mode_since) >=
                            o.min_eval_s * static_cast<double>(kTicksPerSecond);
+      if (settled && o.policy == LandingPolicy::kStraightDown) {
+        Commit(s, Vec3(ego.p_world.x(), ego.p_world.y(), o.ground_height_m), in.now);
+        break;
+      }
       if (fresh && settled && CountAccepted(o, s, e)) {
         Commit(s, s.run_first, in.now);
         break;
@@ -185,7 +193,9 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
     }
     case LandingMode::kTranslate:
     case LandingMode::kDescend: {
-      if (fresh && e.target_clearance_m >= 0 && e.target_clearance_m < o.abort_radius_m) {
+      const bool watching = o.policy == LandingPolicy::kSpotSelection;
+      if (watching && fresh && e.target_clearance_m >= 0 &&
+          e.target_clearance_m < o.abort_radius_m) {
         ++s.blocked_run;
       } else if (fresh) {
         s.blocked_run = 0;

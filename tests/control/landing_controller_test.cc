@@ -285,6 +285,27 @@ TEST(LandingControllerTest, NothingSafeEndsInAForcedSlowDescentOnTheBestSpot) {
   EXPECT_TRUE(f.state().forced);
 }
 
+TEST(LandingControllerTest, StraightDownIgnoresTheCamera) {
+  // The baseline: no spot, blocked estimates throughout; it still commits
+  // to the point below after min_eval_s and lands there.
+  LandingOptions o;
+  o.policy = LandingPolicy::kStraightDown;
+  Flight f(o);
+  f.ego().p_world = Vec3(3, -4, 10);
+  const LandingSpotEstimate blocked = Spot(Vec3(20, 20, 0), 1.0, 0.2);
+  LandingCommand c = f.Until(
+      ModeIs(LandingMode::kTranslate), [&] { return blocked; }, 5);
+  ASSERT_EQ(c.mode, LandingMode::kTranslate);
+  EXPECT_NEAR(f.seconds(), 2.0, 0.03);
+  EXPECT_NEAR(f.state().target.x(), 3, 1e-9);
+  EXPECT_NEAR(f.state().target.y(), -4, 1e-9);
+  c = f.Until(
+      ModeIs(LandingMode::kTouchdown), [&] { return blocked; }, 60);
+  ASSERT_EQ(c.mode, LandingMode::kTouchdown);
+  EXPECT_LT(std::hypot(f.ego().p_world.x() - 3, f.ego().p_world.y() + 4), 0.5);
+  EXPECT_EQ(f.state().rejected.size(), 0u);
+}
+
 TEST(LandingControllerTest, OptionsAreChecked) {
   EXPECT_TRUE(LandingOptions{}.Validate().ok());
   LandingOptions o;

@@ -83,7 +83,18 @@ void Parser::ParseLandingController(const Map& m, const Value& item, ControllerC
     return;
   }
   ReadRate(m, "rate_hz", c.rate_hz);
-  ReadFields(m, "landing", kLandingFields, c.landing);
+  if (const std::optional<Value> block = m.Get("landing")) {
+    Keys keys = {"policy"};
+    for (const auto& f : kLandingFields) keys.push_back(f.key);
+    if (const std::optional<Map> l = Map::Open(*block, keys)) {
+      yaml_reader::ReadFieldValues(
+          *l, std::span<const Field<control::LandingOptions>>(kLandingFields), c.landing);
+      std::string policy = control::LandingPolicyName(c.landing.policy);
+      l->ReadChoice("policy", policy, {"spot_selection", "straight_down"}, "landing policy");
+      c.landing.policy = policy == "straight_down" ? control::LandingPolicy::kStraightDown
+                                                   : control::LandingPolicy::kSpotSelection;
+    }
+  }
   if (doc_.failed()) return;
   if (const Status st = c.landing.Validate(); !st.ok()) {
     (m.Has("landing") ? *m.Get("landing") : item).Fail(st.message());

@@ -323,6 +323,16 @@ TEST_F(LoaderTest, LandingPipelineAndControllerLoadWithTheirOptions) {
   EXPECT_EQ(c.landing.abort_radius_m, 2);
 }
 
+TEST_F(LoaderTest, LandingPolicyIsAChoice) {
+  const StatusOr<Scenario> s = Load(Landing(
+      "landing: {descend_speed: 0.5,", "landing: {policy: straight_down, descend_speed: 0.5,"));
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s.value().controllers[0].landing.policy, control::LandingPolicy::kStraightDown);
+  const std::string bad = Error(
+      Landing("landing: {descend_speed: 0.5,", "landing: {policy: sideways, descend_speed: 0.5,"));
+  EXPECT_EQ(bad.rfind("s.yaml:20: key 'controllers[0].landing.policy': ", 0), 0u) << bad;
+}
+
 TEST_F(LoaderTest, ThermalLandingCamerasCorrectTheirPattern) {
   const StatusOr<Scenario> s = Load(Landing("    mount: {rpy_deg: [0, -90, 0]}\n",
                                             "    mount: {rpy_deg: [0, -90, 0]}\n    mode: ir\n"));

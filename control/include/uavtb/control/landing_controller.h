@@ -48,7 +48,14 @@
 
 namespace uavtb::control {
 
+// kSpotSelection: the state machine above. kStraightDown: the baseline
+// that ignores the camera: after min_eval_s it commits to the point below
+// and descends without aborts.
+enum class LandingPolicy { kSpotSelection, kStraightDown };
+const char* LandingPolicyName(LandingPolicy policy);  // "spot_selection", "straight_down"
+
 struct LandingOptions {
+  LandingPolicy policy = LandingPolicy::kSpotSelection;
   // HOVER_EVAL counts no estimate before this long (chosen: 2 / alpha
   // frames at 10 Hz, for the background model to settle).
   double min_eval_s = 2.0;
