@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "uavtb/core/frames.h"
+
 namespace uavtb::control {
 namespace {
 
@@ -13,11 +15,6 @@ double Height(const LandingOptions& o, const VehicleState& ego) {
 }
 
 double Horizontal(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-double YawOf(const Quat& q) {
-  const Mat3 R = q.normalized().toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 // Proportional approach to `goal` in the plane, saturated at `speed`.
 Vec3 Approach(const LandingOptions& o, const VehicleState& ego, const Vec3& goal, double speed) {

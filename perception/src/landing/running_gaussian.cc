@@ -17,18 +17,15 @@ Status RunningGaussianOptions::Validate() const {
 RunningGaussianBackground::RunningGaussianBackground(const RunningGaussianOptions& options)
     : opt_(options) {}
 
-void RunningGaussianBackground::Reset() { model_.release(); }
+void RunningGaussianBackground::Reset() {
+  model_.release();
+  variance_.release();
+}
 
 cv::Mat RunningGaussianBackground::background() const {
   cv::Mat b;
   if (!model_.empty()) cv::extractChannel(model_, b, 0);
   return b;
-}
-
-cv::Mat RunningGaussianBackground::variance() const {
-  cv::Mat v;
-  if (!model_.empty()) cv::extractChannel(model_, v, 1);
-  return v;
 }
 
 bool RunningGaussianBackground::Apply(const cv::Mat& grey, const cv::Matx33d* H) {
@@ -40,6 +37,7 @@ bool RunningGaussianBackground::Apply(const cv::Mat& grey, const cv::Matx33d* H)
   if (restart) {
     const cv::Mat channels[] = {frame_, cv::Mat(size, CV_32FC1, cv::Scalar(opt_.variance_max))};
     cv::merge(channels, 2, model_);
+    channels[1].copyTo(variance_);
     difference_.create(size, CV_32FC1);
     difference_.setTo(0);
     uncovered_.create(size, CV_8UC1);
@@ -55,6 +53,7 @@ bool RunningGaussianBackground::Apply(const cv::Mat& grey, const cv::Matx33d* H)
     uncovered_.setTo(0);
   }
   difference_.create(size, CV_32FC1);
+  variance_.create(size, CV_32FC1);
   const float a = static_cast<float>(opt_.alpha), keep = 1.0f - a;
   const float vmax = static_cast<float>(opt_.variance_max);
   for (int y = 0; y < size.height; ++y) {
@@ -62,16 +61,18 @@ bool RunningGaussianBackground::Apply(const cv::Mat& grey, const cv::Matx33d* H)
     const uchar* no_history = uncovered_.ptr<uchar>(y);
     cv::Vec2f* m = model_.ptr<cv::Vec2f>(y);
     float* d = difference_.ptr<float>(y);
+    float* v = variance_.ptr<float>(y);
     for (int x = 0; x < size.width; ++x) {
       if (no_history[x]) {
         m[x] = cv::Vec2f(I[x], vmax);
         d[x] = 0;
-        continue;
+      } else {
+        d[x] = I[x] - m[x][0];
+        const float b = keep * m[x][0] + a * I[x];
+        const float r = b - I[x];
+        m[x] = cv::Vec2f(b, keep * m[x][1] + a * r * r);
       }
-      d[x] = I[x] - m[x][0];
-      const float b = keep * m[x][0] + a * I[x];
-      const float r = b - I[x];
-      m[x] = cv::Vec2f(b, keep * m[x][1] + a * r * r);
+      v[x] = m[x][1];
     }
   }
   return true;

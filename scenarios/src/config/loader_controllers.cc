@@ -96,15 +96,15 @@ void Parser::ParseLandingController(const Map& m, const Value& item, ControllerC
     }
   }
   if (doc_.failed()) return;
+  const Value at = m.Get("landing").value_or(item);  // where a problem is reported
   if (const Status st = c.landing.Validate(); !st.ok()) {
-    (m.Has("landing") ? *m.Get("landing") : item).Fail(st.message());
+    at.Fail(st.message());
     return;
   }
   if (c.landing.abort_radius_m >= cam->perception->landing_spot.required_radius_m) {
-    (m.Has("landing") ? *m.Get("landing") : item)
-        .Fail("landing.abort_radius_m (" + FormatNumber(c.landing.abort_radius_m) +
-              ") must be less than the pipeline's required_radius_m (" +
-              FormatNumber(cam->perception->landing_spot.required_radius_m) + ")");
+    at.Fail("landing.abort_radius_m (" + FormatNumber(c.landing.abort_radius_m) +
+            ") must be less than the pipeline's required_radius_m (" +
+            FormatNumber(cam->perception->landing_spot.required_radius_m) + ")");
     return;
   }
   s_.controllers.push_back(std::move(c));

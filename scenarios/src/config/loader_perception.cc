@@ -177,6 +177,15 @@ void Check(const Map& parent, std::string_view key, const Status& status) {
   }
 }
 
+// Block `key` into `out` by its field table, then out.Validate() reported
+// at the block.
+template <class Options, std::size_t N>
+void ReadValidated(const Map& m, std::string_view key, const Field<Options> (&fields)[N],
+                   Options& out) {
+  ReadFields(m, key, fields, out);
+  Check(m, key, out.Validate());
+}
+
 perception::MomentKind KindOf(const std::string& name) {
   if (name == "hu" || name == "hu_lut") return perception::MomentKind::kHu;
   if (name == "crm" || name == "crm_lut") return perception::MomentKind::kComplexRadial;
@@ -359,14 +368,10 @@ void ReadLandingSpot(const Map& m, bool thermal, perception::LandingSpotOptions&
   o.nuc_options.mu = nuc.mu;
   o.nuc_options.gate = nuc.gate;
   Check(m, "nuc", o.nuc_options.Validate());
-  ReadFields(m, "background", kBackgroundFields, o.background);
-  Check(m, "background", o.background.Validate());
-  ReadFields(m, "evidence", kEvidenceFields, o.evidence);
-  Check(m, "evidence", o.evidence.Validate());
-  ReadFields(m, "cut", kCutFields, o.cut);
-  Check(m, "cut", o.cut.Validate());
-  ReadFields(m, "selection", kSelectionFields, o.selection);
-  Check(m, "selection", o.selection.Validate());
+  ReadValidated(m, "background", kBackgroundFields, o.background);
+  ReadValidated(m, "evidence", kEvidenceFields, o.evidence);
+  ReadValidated(m, "cut", kCutFields, o.cut);
+  ReadValidated(m, "selection", kSelectionFields, o.selection);
   ReadFieldValues(m, std::span<const Field<LandingSpotOptions>>(kLandingSpotFields), o);
   if (!m.self().failed() && !o.Validate().ok()) m.self().Fail(o.Validate().message());
 }
@@ -393,20 +398,14 @@ void ReadLeaderMoments(const Map& m, const fs::path& base_dir, LeaderMomentsConf
   m.Read("db_fx_px", o.table_fx_px, kNonNegative);
 
   ReadStabilizer(m, "stabilizer", o.stabilizer);
-  ReadFields(m, "frame_difference", kFrameDifferenceFields, o.frame_difference);
-  Check(m, "frame_difference", o.frame_difference.Validate());
-  ReadFields(m, "approx_median", kApproxMedianFields, o.approx_median);
-  Check(m, "approx_median", o.approx_median.Validate());
-  ReadFields(m, "mog", kMogFields, o.mixture);
-  Check(m, "mog", o.mixture.Validate());
-  ReadFields(m, "adapt", kAdaptFields, o.adapt);
-  Check(m, "adapt", o.adapt.Validate());
+  ReadValidated(m, "frame_difference", kFrameDifferenceFields, o.frame_difference);
+  ReadValidated(m, "approx_median", kApproxMedianFields, o.approx_median);
+  ReadValidated(m, "mog", kMogFields, o.mixture);
+  ReadValidated(m, "adapt", kAdaptFields, o.adapt);
   ReadFields(m, "segment", kSegmentFields, o);
   ReadFields(m, "identification", kIdentificationFields, o);
-  ReadFields(m, "mean_shift", kMeanShiftFields, o.mean_shift);
-  Check(m, "mean_shift", o.mean_shift.Validate());
-  ReadFields(m, "tracker", kTrackerFields, o.tracker);
-  Check(m, "tracker", o.tracker.Validate());
+  ReadValidated(m, "mean_shift", kMeanShiftFields, o.mean_shift);
+  ReadValidated(m, "tracker", kTrackerFields, o.tracker);
   if (!m.self().failed()) {
     if (const Status s = o.Validate(); !s.ok()) m.self().Fail(s.message());
   }

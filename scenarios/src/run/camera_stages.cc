@@ -20,10 +20,9 @@ const render::ObjectLabel* FindLabel(const render::GroundTruth& truth, int label
   return nullptr;
 }
 
-// The vehicle a camera is on: "<vehicle>/<camera>".
-std::string VehicleOf(const std::string& camera) { return camera.substr(0, camera.find('/')); }
-
 }  // namespace
+
+std::string VehicleOf(const std::string& camera) { return camera.substr(0, camera.find('/')); }
 
 CameraRigStage::CameraRigStage(const Scenario& s, sim::World& world, render::Renderer& renderer,
                                CameraStats& stats, std::unique_ptr<render::InjectorChain> injectors,

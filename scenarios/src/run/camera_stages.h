@@ -19,6 +19,9 @@
 
 namespace uavtb::scenarios {
 
+// The vehicle a camera is on, from its full name "<vehicle>/<camera>".
+std::string VehicleOf(const std::string& camera);
+
 // Renders the camera at its rate, applies its injector chain and any
 // camera_blackout, and writes the frame (<camera>/frame) and what the
 // simulator knows of it (<camera>/truth, for observers only). Appends what

@@ -4,12 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "run/camera_stages.h"
+
 namespace uavtb::scenarios {
-namespace {
-
-std::string VehicleOf(const std::string& camera) { return camera.substr(0, camera.find('/')); }
-
-}  // namespace
 
 LandingPipelineStage::LandingPipelineStage(CameraStats& stats,
                                            const perception::LandingSpotOptions& options)

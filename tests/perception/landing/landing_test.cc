@@ -217,21 +217,32 @@ TEST(SpotSelectorTest, PrefersSpotsNearTheCentre) {
   EXPECT_GT(right.spot_px.x, 320);
 }
 
+// A frame of a 60 degree camera looking straight down, the image's top
+// towards the nose (camera x right, y down, z along the optical axis, in
+// body axes x forward, y left, z up).
+render::Frame DownwardFrame() {
+  render::Frame frame;
+  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
+  Mat3 R_body_cam;
+  R_body_cam << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  frame.camera_model.SetMount(Vec3::Zero(), R_body_cam);
+  return frame;
+}
+
+VehicleState HoverAt30m() {
+  VehicleState nav;
+  nav.p_world = Vec3(0, 0, 30);
+  return nav;
+}
+
 TEST(LandingSpotFinderTest, AvoidsAWalkerOnDriftingGround) {
   // The hovering camera's view drifts over textured ground; a walker (a
   // patch of far-off grey) crosses the left half. The obstacle mask holds
   // the walker, not the registered ground, and the spot keeps away from it.
   const cv::Mat texture = AerialTexture(41);
   LandingSpotFinder finder({});
-  render::Frame frame;
-  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
-  // Straight down, the image's top towards the nose (camera x right, y down,
-  // z along the optical axis, in body axes x forward, y left, z up).
-  Mat3 R_body_cam;
-  R_body_cam << 0, -1, 0, -1, 0, 0, 0, 0, -1;
-  frame.camera_model.SetMount(Vec3::Zero(), R_body_cam);
-  VehicleState nav;
-  nav.p_world = Vec3(0, 0, 30);
+  render::Frame frame = DownwardFrame();
+  const VehicleState nav = HoverAt30m();
   cv::Matx33d H_frame_ref = cv::Matx33d::eye();
   LandingSpot spot;
   cv::Rect walker;
@@ -360,10 +371,8 @@ TEST(LandingSpotFinderTest, ThermalPathCorrectsThePatternAndFindsTheWalker) {
   o.stabilizer.grid_step_px = 32;
   ASSERT_TRUE(o.Validate().ok());
   LandingSpotFinder finder(o);
-  render::Frame frame;
-  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
-  VehicleState nav;
-  nav.p_world = Vec3(0, 0, 30);
+  render::Frame frame = DownwardFrame();
+  const VehicleState nav = HoverAt30m();
   cv::Matx33d H_frame_ref = cv::Matx33d::eye();
   LandingSpot spot;
   cv::Rect walker;
@@ -391,10 +400,8 @@ TEST(LandingSpotFinderTest, ABlindCameraNeverReportsFreeGround) {
   // spot from the tenth registered frame on, and a black frame between
   // restarts the count.
   LandingSpotFinder finder({});
-  render::Frame frame;
-  frame.camera_model = render::CameraModel::FromFovy(60.0, kFrameWidth, kFrameHeight);
-  VehicleState nav;
-  nav.p_world = Vec3(0, 0, 30);
+  render::Frame frame = DownwardFrame();
+  const VehicleState nav = HoverAt30m();
   frame.image = cv::Mat(kFrameHeight, kFrameWidth, CV_8UC1, cv::Scalar(0));
   for (int k = 0; k < 30; ++k) EXPECT_FALSE(finder.Process(frame, nav).found) << k;
   const cv::Mat texture = AerialTexture(47);

@@ -53,15 +53,16 @@ class RunningGaussianBackground {
   void Reset();
 
   // CV_32FC1, registered to the last frame Apply took; empty before it.
-  cv::Mat background() const;                                // B_t
-  cv::Mat variance() const;                                  // Sigma^2_t
+  cv::Mat background() const;                                // B_t (a copy)
+  const cv::Mat& variance() const { return variance_; }      // Sigma^2_t
   const cv::Mat& difference() const { return difference_; }  // D_t
   // 255 where the last warp uncovered the pixel (no history), else 0.
   const cv::Mat& uncovered() const { return uncovered_; }
 
  private:
   RunningGaussianOptions opt_;
-  cv::Mat model_;  // CV_32FC2: (B, Sigma^2)
+  cv::Mat model_;     // CV_32FC2: (B, Sigma^2)
+  cv::Mat variance_;  // the model's second channel, written in the same pass
   cv::Mat frame_, warped_, difference_, uncovered_;
 };
 

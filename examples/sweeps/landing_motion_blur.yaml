@@ -1,0 +1,16 @@
+# Where the landing-spot pipeline breaks under horizontal motion blur: the
+# belly camera of landing_rgb_day, the defect alone, seeds 1-3
+# (docs/landing.md). Run: build/bin/uavtb sweep examples/sweeps/landing_motion_blur.yaml -j 2
+name: landing_motion_blur
+tags: [slow, breakdown]
+scenario: ../../scenarios/landing_rgb_day.yaml
+seeds: [1, 2, 3]
+set: {duration: 90}  # room for one relocation after an abort
+metrics:
+  - {metric: landing_success, min: 1}
+  - {metric: touchdown_clearance_m, min: 2}
+  - {metric: time_to_decision_s, max: 8}
+axes:
+  - key: cameras[uav/belly].injectors[+motion_blur].length
+    label: motion blur length (px)
+    levels: [none, 5, 11, 21]
