@@ -4,6 +4,7 @@ add_library(uavtb_sim
   src/airframes.cc
   src/autopilot.cc
   src/environment.cc
+  src/layout.cc
   src/path_fillet.cc
   src/mjcf_composer.cc
   src/navigation.cc

@@ -24,6 +24,27 @@ Vec3 Approach(const LandingOptions& o, const VehicleState& ego, const Vec3& goal
   return v;
 }
 
+// The hover evaluation's circle (not for straight_down, which holds): the
+// point on it at time `since` into HOVER_EVAL, flown with its tangential
+// velocity as feed-forward. It starts
+// at the hover point and reaches the circle within its first quarter turn
+// (the centre sits wander_radius_m off, in -y).
+Vec3 Wander(const LandingOptions& o, const VehicleState& ego, const Vec3& hover_point,
+            Tick since) {
+  if (o.policy == LandingPolicy::kStraightDown || o.wander_speed <= 0 || o.wander_radius_m <= 0) {
+    return Approach(o, ego, hover_point, o.translate_speed);
+  }
+  const double omega = o.wander_speed / o.wander_radius_m;
+  const double phase = omega * ToSeconds(since);
+  const Vec3 centre = hover_point - Vec3(0, o.wander_radius_m, 0);
+  const Vec3 goal = centre + o.wander_radius_m * Vec3(std::sin(phase), std::cos(phase), 0);
+  const Vec3 feed = o.wander_speed * Vec3(std::cos(phase), -std::sin(phase), 0);
+  Vec3 v = feed + Approach(o, ego, goal, o.translate_speed);
+  const double n = v.norm();
+  if (n > o.translate_speed) v *= o.translate_speed / n;
+  return v;
+}
+
 double Climb(const LandingOptions& o, double z, double to_z, double speed) {
   return std::clamp(o.kp * (to_z - z), -speed, speed);
 }
@@ -129,6 +150,8 @@ Status LandingOptions::Validate() const {
       {"search_leg_m", search_leg_m, 1e-3, 1e4},
       {"forced_speed", forced_speed, 1e-3, 10},
       {"kp", kp, 1e-3, 100},
+      {"wander_radius_m", wander_radius_m, 0, 1000},
+      {"wander_speed", wander_speed, 0, 10},
   };
   for (const auto& c : checks) {
     if (!(c.value >= c.lo && c.value <= c.hi)) {
@@ -184,7 +207,7 @@ LandingCommand ComputeLanding(const LandingOptions& o, const LandingInput& in, L
         Enter(s, LandingMode::kSearch, in.now);
         break;
       }
-      v = Approach(o, ego, s.hover_point, o.translate_speed);
+      v = Wander(o, ego, s.hover_point, in.now - s.mode_since);
       v.z() = Climb(o, ego.p_world.z(), s.hover_point.z(), o.descend_speed);
       break;
     }

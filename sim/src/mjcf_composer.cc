@@ -90,6 +90,13 @@ Status ValidateActor(const ActorSpec& a) {
   for (const Vec3& rpy : a.rpy_deg) {
     if (!rpy.allFinite()) return Status::Error(where + ": rpy_deg must be finite");
   }
+  if (!a.texture.empty() && a.texture != "tiles" && a.texture != "foliage" &&
+      a.texture != "gravel") {
+    return Status::Error(where + ": unknown texture '" + a.texture + "' (tiles | foliage | gravel)");
+  }
+  if (a.temperature_k && !(std::isfinite(*a.temperature_k) && *a.temperature_k > 0.0)) {
+    return Status::Error(where + ": temperature_k must be > 0");
+  }
   return Status::Ok();
 }
 
@@ -320,6 +327,8 @@ Quat ActorOrientation(const ActorSpec& actor, size_t point) {
   return Quat(CameraMountRotation(actor.rpy_deg[point])).normalized();
 }
 
+std::string ActorMaterial(const std::string& texture) { return "uavtb_actor_" + texture; }
+
 std::string ActorXml(const ActorSpec& actor) {
   // Actors are scripted, not simulated: they take no part in contacts, so a
   // vehicle flying through one is a scenario error the metrics see, not a crash.
@@ -336,9 +345,37 @@ std::string ActorXml(const ActorSpec& actor) {
   } else {
     size = Num(actor.size.x()) + " " + Num(actor.size.y());
   }
+  const std::string material =
+      actor.texture.empty() ? "" : " material=\"" + ActorMaterial(actor.texture) + "\"";
   return xml + "    <geom name=\"" + actor.name + "/geom\" type=\"" + actor.shape + "\" size=\"" +
-         size + "\" rgba=\"" + RgbaText(actor.rgb) +
+         size + "\"" + material + " rgba=\"" + RgbaText(actor.rgb) +
          "\" contype=\"0\" conaffinity=\"0\"/>\n  </body>\n";
+}
+
+// The actor textures (ActorSpec::texture), grey so the geom's rgba tints
+// them: cube maps of random marks, as the worlds' ground textures.
+std::string ActorTexturesXml(const std::vector<ActorSpec>& actors) {
+  static const std::vector<std::pair<std::string, std::string>> kTextures = {
+      {"tiles",
+       "builtin=\"checker\" rgb1=\"1 1 1\" rgb2=\"0.82 0.82 0.82\" mark=\"random\" "
+       "random=\"0.15\" markrgb=\"0.6 0.6 0.6\" width=\"64\" height=\"64\""},
+      {"foliage",
+       "builtin=\"flat\" rgb1=\"1 1 1\" mark=\"random\" random=\"0.35\" "
+       "markrgb=\"0.55 0.55 0.55\" width=\"64\" height=\"64\""},
+      {"gravel",
+       "builtin=\"flat\" rgb1=\"1 1 1\" mark=\"random\" random=\"0.3\" "
+       "markrgb=\"0.78 0.78 0.78\" width=\"128\" height=\"128\""},
+  };
+  std::string xml;
+  for (const auto& [name, attributes] : kTextures) {
+    const bool used = std::any_of(actors.begin(), actors.end(),
+                                  [&](const ActorSpec& a) { return a.texture == name; });
+    if (!used) continue;
+    xml += "  <texture name=\"" + ActorMaterial(name) + "\" type=\"cube\" " + attributes +
+           "/>\n  <material name=\"" + ActorMaterial(name) + "\" texture=\"" +
+           ActorMaterial(name) + "\" specular=\"0.05\"/>\n";
+  }
+  return xml.empty() ? "" : "<asset>\n" + xml + "</asset>\n";
 }
 
 StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& world_xml,
@@ -377,12 +414,19 @@ StatusOr<std::string> ComposeScenario(const WorldSpec& spec, const std::string& 
     if (v.airframe) xml += SkinSectionsXml(v.name, *v.airframe, v.livery_rgb);
   }
   if (!spec.actors.empty()) {
+    xml += ActorTexturesXml(spec.actors);
     xml += "<worldbody>\n";
     for (const ActorSpec& a : spec.actors) xml += ActorXml(a);
     xml += "</worldbody>\n";
+    std::string temperatures;
     for (const ActorSpec& a : spec.actors) {
       if (a.airframe) xml += SkinSectionsXml(a.name, *a.airframe, a.rgb);
+      if (a.temperature_k && !a.airframe) {
+        temperatures += "  <numeric name=\"ir:geom:" + a.name + "/geom\" data=\"" +
+                        Num(*a.temperature_k) + "\"/>\n";
+      }
     }
+    if (!temperatures.empty()) xml += "<custom>\n" + temperatures + "</custom>\n";
   }
   if (!spec.world_cameras.empty()) {
     xml += "<worldbody>\n";

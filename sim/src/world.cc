@@ -151,8 +151,24 @@ Quat CameraQuatInBody(const Vec3& rpy_deg) {
   return Quat(CameraMountRotation(rpy_deg) * R_mount_mjcam).normalized();
 }
 
-StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& spec) {
+StatusOr<std::unique_ptr<World>> World::Create(const WorldSpec& scenario_spec) {
   InstallWarningHandler();
+  // The seeded content joins the scenario's actors before anything checks
+  // names, so a generated name that clashes is reported like any other.
+  WorldSpec spec = scenario_spec;
+  if (spec.layout) {
+    if (Status s = spec.layout->Validate(); !s.ok()) return Status::Error("layout: " + s.message());
+    for (ActorSpec& a : LandingAreaActors(*spec.layout, spec.duration_s, spec.seed)) {
+      spec.actors.push_back(std::move(a));
+    }
+  }
+  if (spec.crowd) {
+    if (Status s = spec.crowd->Validate(); !s.ok()) return Status::Error("crowd: " + s.message());
+    const std::vector<ActorSpec> around = spec.actors;
+    for (ActorSpec& a : CrowdActors(*spec.crowd, spec.duration_s, around, spec.seed)) {
+      spec.actors.push_back(std::move(a));
+    }
+  }
   if (Status s = internal::ValidateWorldSpec(spec); !s.ok()) return s;
   if (spec.wind) {
     if (Status s = spec.wind->Validate(); !s.ok()) return Status::Error("wind: " + s.message());

@@ -170,12 +170,15 @@ TEST(LandingControllerTest, AbortsAfterThreeBlockedFramesAndClimbsWhenLow) {
   f.Frame(Spot(spot, 5, 1.0));
   f.Frame(Spot(spot, 5, 1.0));
   EXPECT_EQ(f.Frame(Spot(spot, 5, 1.0)).mode, LandingMode::kRelocate);
+  // The climb's goal is 5 m above where it aborted (the frame's first
+  // tick; the vehicle has climbed for the frame's other four since).
   const double z_abort = f.ego().p_world.z();
+  EXPECT_NEAR(f.state().relocate_to_z, z_abort + 5.0, 4 * 0.02 * 0.7 + 1e-9);
   EXPECT_FALSE(f.state().has_target);
   const LandingCommand c = f.Until(
       ModeIs(LandingMode::kHoverEval), [&] { return Spot(spot); }, 30);
   ASSERT_EQ(c.mode, LandingMode::kHoverEval);
-  EXPECT_NEAR(f.ego().p_world.z(), z_abort + 5.0, 0.35);
+  EXPECT_NEAR(f.ego().p_world.z(), f.state().relocate_to_z, 0.3);
   // The aborted spot is not taken again; another one is.
   for (int k = 0; k < 10; ++k) f.Frame(Spot(spot + Vec3(1, 0, 0)));
   EXPECT_EQ(f.state().mode, LandingMode::kHoverEval);
@@ -283,6 +286,33 @@ TEST(LandingControllerTest, NothingSafeEndsInAForcedSlowDescentOnTheBestSpot) {
   c = f.Until(ModeIs(LandingMode::kTouchdown), estimate, 200);
   ASSERT_EQ(c.mode, LandingMode::kTouchdown);
   EXPECT_TRUE(f.state().forced);
+}
+
+// While it evaluates, the vehicle circles the point 2 m in -y of where it
+// started at the wander speed (parallax for the structure evidence);
+// wander_speed 0 holds the start.
+TEST(LandingControllerTest, HoverEvaluationFliesTheWanderCircle) {
+  Flight f;
+  const Vec3 centre(0, -2, 30);
+  double speed_sum = 0;
+  int samples = 0;
+  double farthest = 0;
+  for (int i = 0; i < static_cast<int>(15.0 / 0.02); ++i) {  // before T_search
+    const LandingCommand c = f.Step(LandingSpotEstimate{});
+    ASSERT_EQ(c.mode, LandingMode::kHoverEval);
+    EXPECT_NEAR(std::hypot(f.ego().p_world.x() - centre.x(), f.ego().p_world.y() - centre.y()), 2.0,
+                0.05);
+    speed_sum += c.v_world.head<2>().norm();
+    ++samples;
+    farthest = std::max(farthest, (f.ego().p_world - Vec3(0, 0, 30)).norm());
+  }
+  EXPECT_NEAR(speed_sum / samples, 0.8, 0.01);
+  EXPECT_GT(farthest, 3.9);  // across the circle from the start
+  LandingOptions still = Immediate();
+  still.wander_speed = 0;
+  Flight g(still);
+  for (int i = 0; i < 500; ++i) g.Step(LandingSpotEstimate{});
+  EXPECT_LT((g.ego().p_world - Vec3(0, 0, 30)).norm(), 1e-9);
 }
 
 TEST(LandingControllerTest, StraightDownIgnoresTheCamera) {

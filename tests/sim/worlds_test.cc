@@ -142,6 +142,25 @@ TEST_F(SimTest, QuadrotorTemplateCompilesToTheNominalParams) {
   }
 }
 
+// The landing area loads alone with the same depth range, and nothing the
+// layout or the crowd draws is the leader's orange.
+TEST_F(SimTest, LandingAreaLoadsAloneAndItsSeededActorsAreNotOrange) {
+  char error[1024] = "";
+  ModelPtr m(
+      mj_loadXML(SourcePath("worlds/landing_area.xml").c_str(), nullptr, error, sizeof error));
+  ASSERT_TRUE(m) << error;
+  EXPECT_STREQ(error, "");
+  EXPECT_NEAR(m->vis.map.znear * m->stat.extent, 0.1, 0.05);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    std::vector<ActorSpec> actors = LandingAreaActors(LandingAreaOptions(), 10, seed);
+    const std::vector<ActorSpec> crowd = CrowdActors(CrowdOptions(), 10, actors, seed);
+    actors.insert(actors.end(), crowd.begin(), crowd.end());
+    for (const ActorSpec& a : actors) {
+      EXPECT_FALSE(IsSaturatedOrange(a.rgb.x(), a.rgb.y(), a.rgb.z())) << a.name;
+    }
+  }
+}
+
 TEST_F(SimTest, OpenFieldWithVehiclesComposesAndSteps) {
   WorldSpec spec;
   spec.world_file = SourcePath("worlds/open_field.xml");

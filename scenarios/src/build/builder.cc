@@ -30,6 +30,9 @@ sim::WorldSpec MakeWorldSpec(const Scenario& s, std::uint64_t seed) {
     spec.vehicles.push_back(std::move(vs));
   }
   spec.actors = s.actors;
+  spec.layout = s.layout;
+  spec.crowd = s.crowd;
+  spec.duration_s = s.duration_s;
   spec.wind = s.wind;
   spec.environment = s.environment;
   spec.msaa_samples = s.msaa_samples;

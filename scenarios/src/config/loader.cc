@@ -27,8 +27,8 @@ std::optional<Scenario> Parser::Parse(const Value& root) {
       root, {"name",     "description", "tags",          "seed",         "seeds",
              "duration", "physics_dt",  "metrics_after", "world",        "vehicle_template",
              "wind",     "navigation",  "environment",   "msaa_samples", "vehicles",
-             "actors",   "cameras",     "controllers",   "events",       "expectations",
-             "output"},
+             "actors",   "layout",      "crowd",         "cameras",      "controllers",
+             "events",   "expectations", "output"},
       {"name", "duration", "world", "vehicles"});
   if (!top) return std::nullopt;
   ParseRun(*top);
@@ -47,6 +47,7 @@ std::optional<Scenario> Parser::Parse(const Value& root) {
   }
   ForEach(*top, "vehicles", true, &Parser::ParseVehicle);
   ForEach(*top, "actors", false, &Parser::ParseActor);
+  ParseLayout(*top);
   ForEach(*top, "cameras", false, &Parser::ParseCamera);
   ForEach(*top, "controllers", false, &Parser::ParseController);
   ForEach(*top, "events", false, &Parser::ParseEvent);
@@ -234,7 +235,8 @@ const std::vector<std::string>& KnownMetrics() {
       "time_lost_s",           "time_tracked_fraction", "range_error_rms",
       "bearing_error_rms_deg", "final_formation_error", "turn_detection_delay_s",
       "landing_success",       "touchdown_clearance_m", "time_to_decision_s",
-      "time_to_touchdown_s",   "landing_aborts",        "landing_forced"};
+      "time_to_touchdown_s",   "landing_aborts",        "landing_forced",
+      "closest_person_m",      "hover_parallax_px"};
   return kMetrics;
 }
 

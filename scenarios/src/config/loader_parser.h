@@ -75,6 +75,7 @@ class Parser {
   void ParseVehicle(const Value& item);
 
   void ParseActor(const Value& item);
+  void ParseLayout(const Map& top);
 
   void ParseCamera(const Value& item);
 

@@ -108,9 +108,28 @@ void Parser::ParseVehicle(const Value& item) {
   s_.vehicles.push_back(std::move(v));
 }
 
+// `layout:` and `crowd:`, the seeded actors (sim/layout.h); drawn per run
+// seed when the world is built, so only their options are checked here.
+void Parser::ParseLayout(const Map& top) {
+  if (top.Has("layout") && !doc_.failed()) {
+    sim::LandingAreaOptions layout;
+    ReadFields(top, "layout", kLandingAreaFields, layout);
+    CheckOptions(top, "layout", layout.Validate());
+    s_.layout = layout;
+  }
+  if (top.Has("crowd") && !doc_.failed()) {
+    sim::CrowdOptions crowd;
+    ReadFields(top, "crowd", kCrowdFields, crowd);
+    CheckOptions(top, "crowd", crowd.Validate());
+    s_.crowd = crowd;
+  }
+}
+
 void Parser::ParseActor(const Value& item) {
   const std::optional<Map> m =
-      Map::Open(item, {"name", "shape", "size", "rgb", "airframe", "path"}, {"name", "path"});
+      Map::Open(item, {"name", "shape", "size", "rgb", "airframe", "path", "category",
+                       "temperature_k", "texture"},
+                {"name", "path"});
   if (!m) return;
   sim::ActorSpec a;
   m->ReadName("name", a.name);
@@ -125,6 +144,11 @@ void Parser::ParseActor(const Value& item) {
   m->ReadChoice("shape", a.shape, {"box", "sphere", "cylinder", "capsule"}, "actor shape");
   m->Read("size", a.size, kPositive);
   m->Read("rgb", a.rgb, kUnit);
+  m->ReadChoice("category", a.category,
+                {"obstacle", "person", "car", "building", "tree", "fence", "ground"},
+                "actor category");
+  m->Read("temperature_k", a.temperature_k, kPositive);
+  m->ReadChoice("texture", a.texture, {"tiles", "foliage", "gravel"}, "actor texture");
   a.airframe = ReadAirframeSkin(*m);
   for (const char* key : {"shape", "size"}) {
     if (a.airframe && m->Has(key) && !doc_.failed()) {

@@ -169,22 +169,26 @@ std::optional<std::string> Value::AsString() const {
   return node_.Scalar();
 }
 
-std::optional<Vec3> Value::AsVec3(const Range& each) const {
+template <int N>
+std::optional<Eigen::Matrix<double, N, 1>> Value::AsVector(const Range& each) const {
   if (failed()) return std::nullopt;
-  if (!node_.IsSequence() || node_.size() != 3) {
-    Fail("expected a list of 3 numbers, got " +
+  if (!node_.IsSequence() || node_.size() != N) {
+    Fail("expected a list of " + std::to_string(N) + " numbers, got " +
          (node_.IsSequence() ? std::to_string(node_.size()) + " items" : Describe()));
     return std::nullopt;
   }
   const std::vector<Value> items = *AsList();
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) {
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
     const std::optional<double> v = items[i].AsNumber(each);
     if (!v) return std::nullopt;
     out[i] = *v;
   }
   return out;
 }
+
+std::optional<Vec3> Value::AsVec3(const Range& each) const { return AsVector<3>(each); }
+std::optional<Vec2> Value::AsVec2(const Range& each) const { return AsVector<2>(each); }
 
 std::optional<std::vector<Value>> Value::AsList() const {
   if (failed()) return std::nullopt;
@@ -280,6 +284,10 @@ void Map::Read(std::string_view key, std::string& out) const {
 
 void Map::Read(std::string_view key, Vec3& out, const Range& each) const {
   if (auto v = Get(key)) out = v->AsVec3(each).value_or(out);
+}
+
+void Map::Read(std::string_view key, Vec2& out, const Range& each) const {
+  if (auto v = Get(key)) out = v->AsVec2(each).value_or(out);
 }
 
 void Map::ReadName(std::string_view key, std::string& out, bool allow_dash) const {

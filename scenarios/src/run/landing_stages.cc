@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "run/camera_stages.h"
+#include "uavtb/core/frames.h"
+#include "uavtb/sim/layout.h"
 
 namespace uavtb::scenarios {
 
@@ -82,40 +84,48 @@ LandingObserverStage::LandingObserverStage(const Scenario& s, const sim::World& 
                                            const ControllerConfig& c, Tick period,
                                            LandingMetrics& metrics)
     : Stage("landing metrics " + c.vehicle, "", period),
-      s_(s),
       world_(world),
       c_(c),
       vehicle_(world.VehicleIndex(c.vehicle)),
-      metrics_(metrics) {}
+      metrics_(metrics) {
+  for (const CameraConfig& cam : s.cameras) {
+    if (cam.vehicle != c.vehicle || cam.mount.name != c.camera) continue;
+    focal_px_ = 0.5 * cam.mount.height / std::tan(0.5 * DegToRad(cam.mount.fovy_deg));
+    const double alpha = cam.perception ? cam.perception->landing_spot.background.alpha : 0.1;
+    const double seconds = (1.0 / alpha) / cam.rate_hz;
+    parallax_frames_ = std::max(1, static_cast<int>(std::lround(seconds / ToSeconds(period))));
+  }
+}
 
 void LandingObserverStage::Connect(Wiring& wiring) {
   status_ = wiring.Reads<LandingStatus>(c_.vehicle + "/landing");
 }
 
-// Horizontal distance from p to the nearest actor's footprint: a box's
-// half-extents (axis-aligned, as placed), a sphere's, cylinder's or
-// capsule's radius; an airframe's half span.
-double LandingObserverStage::TrueClearance(const Vec3& p) const {
+template <typename Counts>
+double LandingObserverStage::NearestFootprint(const Vec2& p, Counts counts) const {
   double best = std::numeric_limits<double>::infinity();
+  const std::vector<sim::ActorSpec>& actors = world_.actors();
+  size_t a = 0;
   for (const sim::ObjectInfo& o : world_.objects()) {
     if (o.kind != "actor") continue;
-    const auto a = std::find_if(s_.actors.begin(), s_.actors.end(),
-                                [&](const sim::ActorSpec& ac) { return ac.name == o.name; });
-    if (a == s_.actors.end()) continue;
+    const sim::ActorSpec& actor = actors[a++];
+    if (!counts(actor.category)) continue;
     const Vec3 at = world_.ObjectPosition(o.label_id);
-    double d;
-    if (a->airframe) {
-      d = std::hypot(p.x() - at.x(), p.y() - at.y()) - 0.5 * a->airframe->size_m;
-    } else if (a->shape == "box") {
-      const double dx = std::max(0.0, std::abs(p.x() - at.x()) - a->size.x());
-      const double dy = std::max(0.0, std::abs(p.y() - at.y()) - a->size.y());
-      d = std::hypot(dx, dy);
-    } else {
-      d = std::hypot(p.x() - at.x(), p.y() - at.y()) - a->size.x();
-    }
-    best = std::min(best, std::max(0.0, d));
+    const double yaw = YawOf(world_.ObjectOrientation(o.label_id));
+    best = std::min(best, sim::FootprintDistance(actor, at, yaw, p));
   }
   return best;
+}
+
+void LandingObserverStage::WatchParallax(const LandingStatus& st, const VehicleState& truth,
+                                         double height) {
+  if (st.command.mode != control::LandingMode::kHoverEval || focal_px_ <= 0) return;
+  hover_track_.push_back(truth.p_world.head<2>());
+  if (static_cast<int>(hover_track_.size()) <= parallax_frames_) return;
+  const double moved =
+      (hover_track_.back() - hover_track_[hover_track_.size() - 1 - parallax_frames_]).norm();
+  const double h = std::max(height, kParallaxStructureM + 1.0);
+  parallax_px_.push_back(focal_px_ * moved * (1.0 / (h - kParallaxStructureM) - 1.0 / h));
 }
 
 Status LandingObserverStage::Step(Tick now, StageTimer&) {
@@ -124,16 +134,32 @@ Status LandingObserverStage::Step(Tick now, StageTimer&) {
   const double t = ToSeconds(now);
   metrics_.aborts = st->aborts;
   if (std::isnan(metrics_.decision_s) && st->command.has_target) metrics_.decision_s = t;
+  const VehicleState truth = world_.TrueState(vehicle_);
+  const double height = truth.p_world.z() - c_.landing.ground_height_m;
+  const Vec2 p = truth.p_world.head<2>();
+  WatchParallax(*st, truth, height);
+  if (height < kPersonWatchM && std::isnan(metrics_.touchdown_s)) {
+    const double person = NearestFootprint(p, [](const std::string& c) { return c == "person"; });
+    if (std::isfinite(person)) {
+      metrics_.closest_person_m = std::isnan(metrics_.closest_person_m)
+                                      ? person
+                                      : std::min(metrics_.closest_person_m, person);
+    }
+  }
   // The touchdown is the vehicle on the ground in truth (the controller's
   // own call rests on its navigation height): the first tick it is within
   // kGroundContactM of the ground and no longer sinking.
-  const VehicleState truth = world_.TrueState(vehicle_);
-  const double height = truth.p_world.z() - c_.landing.ground_height_m;
   if (std::isnan(metrics_.touchdown_s) && height <= kGroundContactM &&
       std::abs(truth.v_world.z()) < 0.2) {
     metrics_.touchdown_s = t;
-    metrics_.touchdown_clearance_m = TrueClearance(truth.p_world);
+    metrics_.touchdown_clearance_m =
+        NearestFootprint(p, [](const std::string& c) { return c != "ground"; });
     metrics_.forced = st->forced || st->command.mode == control::LandingMode::kForced;
+  }
+  if (!parallax_px_.empty()) {
+    std::vector<double> v = parallax_px_;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    metrics_.hover_parallax_px = v[v.size() / 2];
   }
   return Status::Ok();
 }

@@ -59,27 +59,40 @@ class LandingControlStage final : public Stage {
 // controller first commits (time to decision), each abort, and the
 // touchdown (the vehicle's true height within kGroundContactM of the
 // ground, no longer sinking): the time, and the true clearance, the
-// horizontal distance from the vehicle to the nearest actor (people, cars,
-// structures) less its footprint's radius. Static structure in the world
-// file does not count.
+// horizontal distance from the vehicle to the nearest actor's footprint
+// (people, cars, structures; not "ground" patches). Static structure in the
+// world file does not count. Also: the closest the vehicle came to a
+// person below kPersonWatchM, and, while it hovers evaluating, the parallax
+// in pixels that a kParallaxStructureM tall structure shows over 1/alpha
+// frames of the camera (the wander that makes structure visible,
+// docs/landing.md).
 class LandingObserverStage final : public Stage {
  public:
   // The quadrotor's body origin rests 0.17 m above the ground.
   static constexpr double kGroundContactM = 0.3;
+  static constexpr double kPersonWatchM = 10.0;
+  static constexpr double kParallaxStructureM = 3.0;
   LandingObserverStage(const Scenario& s, const sim::World& world, const ControllerConfig& c,
                        Tick period, LandingMetrics& metrics);
   void Connect(Wiring& wiring) override;
   Status Step(Tick now, StageTimer& timer) override;
 
  private:
-  double TrueClearance(const Vec3& p) const;
+  // Horizontal distance to the nearest footprint of an actor of a category
+  // that `counts`.
+  template <typename Counts>
+  double NearestFootprint(const Vec2& p, Counts counts) const;
+  void WatchParallax(const LandingStatus& st, const VehicleState& truth, double height);
 
-  const Scenario& s_;
   const sim::World& world_;
   const ControllerConfig& c_;
   int vehicle_;
   LandingMetrics& metrics_;
   Channel<LandingStatus>* status_ = nullptr;
+  double focal_px_ = 0.0;  // of the controller's camera
+  int parallax_frames_ = 10;  // 1/alpha frames, in control periods
+  std::vector<Vec2> hover_track_;  // true horizontal positions while evaluating
+  std::vector<double> parallax_px_;
 };
 
 }  // namespace uavtb::scenarios

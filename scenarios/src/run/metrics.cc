@@ -115,6 +115,8 @@ std::vector<MetricValue> LandingMetrics::Finish() const {
       {"time_to_touchdown_s", touchdown_s},
       {"landing_aborts", static_cast<double>(aborts)},
       {"landing_forced", forced ? 1.0 : 0.0},
+      {"closest_person_m", closest_person_m},
+      {"hover_parallax_px", hover_parallax_px},
   };
 }
 
@@ -128,8 +130,10 @@ std::vector<MetricValue> WorstLanding(const std::vector<const LandingMetrics*>& 
     }
     for (size_t i = 0; i < m.size(); ++i) {
       double& v = out[i].value;
-      const bool lower_is_worse =
-          m[i].name == "landing_success" || m[i].name == "touchdown_clearance_m";
+      const bool lower_is_worse = m[i].name == "landing_success" ||
+                                  m[i].name == "touchdown_clearance_m" ||
+                                  m[i].name == "closest_person_m" ||
+                                  m[i].name == "hover_parallax_px";
       if (std::isnan(v) || std::isnan(m[i].value)) {
         v = std::numeric_limits<double>::quiet_NaN();
       } else {

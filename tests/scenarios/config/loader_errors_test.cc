@@ -132,6 +132,18 @@ const BadInput kBadInputs[] = {
      "s.yaml:3: key 'seeds[2]': seed 1 is listed twice"},
     {"SeedsAreNonNegativeAndDistinct2", "duration: 30\n", "duration: 30\nseeds: []\n",
      "s.yaml:3: key 'seeds': seeds must list at least one seed"},
+    {"LayoutAndCrowdKeys1", "duration: 30\n", "duration: 30\nlayout: {tres: 3}\n",
+     "s.yaml:3: key 'layout.tres': unknown key 'tres' (did you mean 'trees'?)"},
+    {"LayoutAndCrowdKeys2", "duration: 30\n", "duration: 30\nlayout: {trees: -2}\n",
+     "s.yaml:3: key 'layout.trees': trees must be >= 0, got -2"},
+    {"LayoutAndCrowdKeys3", "duration: 30\n", "duration: 30\nlayout: {tree_height_m: [9, 5]}\n",
+     "s.yaml:3: key 'layout': tree_height_m must be [lo, hi] with 0 < lo <= hi"},
+    {"LayoutAndCrowdKeys4", "duration: 30\n", "duration: 30\ncrowd: {speed_mps: [1]}\n",
+     "s.yaml:3: key 'crowd.speed_mps': expected a list of 2 numbers, got 1 items"},
+    {"LayoutAndCrowdKeys5", "duration: 30\n", "duration: 30\ncrowd: {standing_fraction: 2}\n",
+     "s.yaml:3: key 'crowd.standing_fraction': standing_fraction must be <= 1, got 2"},
+    {"LayoutAndCrowdKeys6", "duration: 30\n", "duration: 30\nlayout: {paths: 0}\n",
+     "s.yaml:3: key 'layout': driving_cars need at least one path"},
 };
 
 class BadInputTest : public LoaderTest, public ::testing::WithParamInterface<BadInput> {};

@@ -136,13 +136,13 @@ TEST(ShippedScenariosTest, BlackoutCoversTheNoseCameraAndExpectsTheTrackLost) {
 
 TEST(KnownMetricsTest, ListsTheDocumentedMetricsOnce) {
   const std::vector<std::string>& m = KnownMetrics();
-  EXPECT_EQ(m.size(), 15u);
+  EXPECT_EQ(m.size(), 17u);
   for (const char* name :
        {"formation_error_rms", "formation_error_max", "longest_lost_s", "time_lost_s",
         "time_tracked_fraction", "range_error_rms", "bearing_error_rms_deg",
         "final_formation_error", "turn_detection_delay_s", "landing_success",
         "touchdown_clearance_m", "time_to_decision_s", "time_to_touchdown_s", "landing_aborts",
-        "landing_forced"}) {
+        "landing_forced", "closest_person_m", "hover_parallax_px"}) {
     EXPECT_EQ(std::count(m.begin(), m.end(), name), 1) << name;
   }
   const std::string docs = ReadFile(kSourceDir / "docs" / "scenarios.md");

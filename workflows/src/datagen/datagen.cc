@@ -67,8 +67,8 @@ Json DatasetInfo(const DatagenSpec& spec, std::uint64_t seed) {
     names.insert(category);
   }
   for (const auto& a : spec.scenario.actors) {
-    object_categories[a.name] = "obstacle";
-    names.insert("obstacle");
+    object_categories[a.name] = a.category;
+    names.insert(a.category);
   }
   Json categories = Json::array();
   int id = 0;

@@ -76,7 +76,14 @@ struct LandingOptions {
   int search_legs = 8;         // K
   double search_leg_m = 20.0;  // one camera footprint at the hover height (chosen)
   double forced_speed = 0.3;   // m/s
-  double kp = 0.8;             // 1/s, horizontal (and climb) position gain
+  // HOVER_EVAL flies a slow circle of this radius about the hover point at
+  // wander_speed (0: holds the point). Only the camera's translation shows
+  // 3-D structure as parallax, and a position-holding autopilot barely
+  // moves: gusts of 1 m/s give a 3 m structure 0.1-0.2 px over 1/alpha
+  // frames from 30 m, the circle about 1.3 px (chosen; docs/landing.md).
+  double wander_radius_m = 2.0;
+  double wander_speed = 0.8;  // m/s
+  double kp = 0.8;            // 1/s, horizontal (and climb) position gain
   double ground_height_m = 0.0;
   Status Validate() const;
 };

@@ -171,6 +171,10 @@ struct Scenario {
   std::filesystem::path vehicle_template;  // resolved, exists
   std::vector<VehicleConfig> vehicles;
   std::vector<sim::ActorSpec> actors;
+  // Seeded actors drawn per run seed and added after `actors` (sim/layout.h):
+  // the landing area's structure and a crowd.
+  std::optional<sim::LandingAreaOptions> layout;
+  std::optional<sim::CrowdOptions> crowd;
   std::vector<CameraConfig> cameras;
   std::vector<ControllerConfig> controllers;
   std::vector<EventConfig> events;

@@ -16,6 +16,7 @@
 #include "uavtb/core/tick.h"
 #include "uavtb/core/types.h"
 #include "uavtb/sim/environment.h"
+#include "uavtb/sim/layout.h"
 #include "uavtb/sim/quadrotor.h"
 #include "uavtb/sim/wind.h"
 
@@ -109,6 +110,18 @@ struct ActorSpec {
   // keyframes (the shorter way round: a turn of 180 degrees or more needs
   // intermediate points); held after the last one.
   std::vector<Vec3> rpy_deg;
+  // What it is, for labels and metrics: "person", "car", "building", "tree",
+  // "fence", "ground" (flat patches: neither obstacle nor label) or the
+  // default "obstacle".
+  std::string category = "obstacle";
+  // Apparent temperature in kelvin for the IR renderer (an
+  // "ir:geom:<actor>/geom" entry); unset: the world's default.
+  std::optional<double> temperature_k;
+  // Surface texture under the colour (real roofs, crowns and gravel are not
+  // flat colour, and registration and parallax need texture): "" (flat),
+  // "tiles", "foliage" or "gravel", grey random-mark textures the
+  // composer defines and `rgb` tints.
+  std::string texture;
 };
 
 // World cameras are named "<kWorldCameraOwner>/<camera>", as if carried by a
@@ -136,6 +149,10 @@ struct WorldSpec {
   // Overrides the world's <quality offsamples> (the colour pass's MSAA
   // samples; 0: none) in [0, 16]. The renderer's cost is mostly this pass.
   std::optional<int> msaa_samples;
+  // Seeded content appended to `actors` by World::Create (layout.h).
+  std::optional<LandingAreaOptions> layout;
+  std::optional<CrowdOptions> crowd;
+  double duration_s = 0.0;  // how long the crowd walks
   std::uint64_t seed = 0;
 };
 
@@ -204,6 +221,9 @@ class World {
   bool visible(int label_id) const;
 
   const std::vector<ObjectInfo>& objects() const { return objects_; }
+  // Every actor, the scenario's then the generated ones (layout, crowd),
+  // in the order of objects().
+  const std::vector<ActorSpec>& actors() const { return spec_.actors; }
   // MuJoCo camera id of camera `camera` on vehicle `vehicle` ("world" for a
   // world camera), -1 if unknown.
   int CameraId(const std::string& vehicle, const std::string& camera) const;

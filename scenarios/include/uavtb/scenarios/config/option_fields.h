@@ -18,6 +18,7 @@
 #include "uavtb/render/renderer.h"
 #include "uavtb/scenarios/config/yaml_reader.h"
 #include "uavtb/sim/autopilot.h"
+#include "uavtb/sim/layout.h"
 #include "uavtb/sim/navigation.h"
 #include "uavtb/sim/wind.h"
 
@@ -134,6 +135,43 @@ inline constexpr Field<WindOptions> kWindFields[] = {
     {"gust_tau_s", &WindOptions::gust_tau_s, kPositive},
 };
 
+// layout: the landing area's seeded structure (sim/layout.h).
+using sim::LandingAreaOptions;
+inline constexpr Field<LandingAreaOptions> kLandingAreaFields[] = {
+    {"half_extent_m", &LandingAreaOptions::half_extent_m, kPositive},
+    {"centre_x_m", &LandingAreaOptions::centre_x_m},
+    {"centre_y_m", &LandingAreaOptions::centre_y_m},
+    {"lawns", &LandingAreaOptions::lawns, Closed(0, 500)},
+    {"paths", &LandingAreaOptions::paths, Closed(0, 500)},
+    {"buildings", &LandingAreaOptions::buildings, Closed(0, 500)},
+    {"building_height_m", &LandingAreaOptions::building_height_m, kPositive},
+    {"building_half_size_m", &LandingAreaOptions::building_half_size_m, kPositive},
+    {"trees", &LandingAreaOptions::trees, Closed(0, 500)},
+    {"tree_height_m", &LandingAreaOptions::tree_height_m, kPositive},
+    {"fences", &LandingAreaOptions::fences, Closed(0, 500)},
+    {"fence_height_m", &LandingAreaOptions::fence_height_m, kPositive},
+    {"fence_length_m", &LandingAreaOptions::fence_length_m, kPositive},
+    {"parked_cars", &LandingAreaOptions::parked_cars, Closed(0, 500)},
+    {"driving_cars", &LandingAreaOptions::driving_cars, Closed(0, 500)},
+    {"car_speed_mps", &LandingAreaOptions::car_speed_mps, kPositive},
+    {"gap_m", &LandingAreaOptions::gap_m, kNonNegative},
+    {"keep_clear_radius_m", &LandingAreaOptions::keep_clear_radius_m, kNonNegative},
+};
+
+// crowd: people on seeded correlated random walks (sim/layout.h).
+using sim::CrowdOptions;
+inline constexpr Field<CrowdOptions> kCrowdFields[] = {
+    {"people", &CrowdOptions::people, Closed(0, 1000)},
+    {"half_extent_m", &CrowdOptions::half_extent_m, kPositive},
+    {"centre_x_m", &CrowdOptions::centre_x_m},
+    {"centre_y_m", &CrowdOptions::centre_y_m},
+    {"speed_mps", &CrowdOptions::speed_mps, kPositive},
+    {"standing_fraction", &CrowdOptions::standing_fraction, kUnit},
+    {"heading_sigma_rad", &CrowdOptions::heading_sigma_rad, kNonNegative},
+    {"step_s", &CrowdOptions::step_s, AboveUpTo(0, 10)},
+    {"temperature_k", &CrowdOptions::temperature_k, kPositive},
+};
+
 // navigation: every key but `model` (docs/scenarios.md, navigation).
 using sim::NavigationOptions;
 inline constexpr Field<NavigationOptions> kNavigationFields[] = {
@@ -180,6 +218,8 @@ inline constexpr Field<FormationOptions> kLostFields[] = {
 using control::LandingOptions;
 inline constexpr Field<LandingOptions> kLandingFields[] = {
     {"min_eval_s", &LandingOptions::min_eval_s, kNonNegative},
+    {"wander_radius_m", &LandingOptions::wander_radius_m, kNonNegative},
+    {"wander_speed", &LandingOptions::wander_speed, Closed(0, 10)},
     {"accept_frames", &LandingOptions::accept_frames, Closed(1, 1000)},
     {"stable_m", &LandingOptions::stable_m, kNonNegative},
     {"search_after_s", &LandingOptions::search_after_s, kNonNegative},

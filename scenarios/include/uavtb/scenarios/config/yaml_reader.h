@@ -111,12 +111,15 @@ class Value {
   std::optional<bool> AsBool() const;
   std::optional<std::string> AsString() const;
   std::optional<Vec3> AsVec3(const Range& each = kAnyNumber) const;
+  std::optional<Vec2> AsVec2(const Range& each = kAnyNumber) const;
   // Items carry paths "<path>[i]" and their own lines.
   std::optional<std::vector<Value>> AsList() const;
   // A child of a mapping without opening it (to dispatch on `type` first).
   std::optional<Value> Peek(std::string_view key) const;
 
  private:
+  template <int N>
+  std::optional<Eigen::Matrix<double, N, 1>> AsVector(const Range& each) const;
   Document* doc_;
   YAML::Node node_;
   std::string path_;
@@ -143,6 +146,7 @@ class Map {
   void Read(std::string_view key, bool& out) const;
   void Read(std::string_view key, std::string& out) const;
   void Read(std::string_view key, Vec3& out, const Range& each = kAnyNumber) const;
+  void Read(std::string_view key, Vec2& out, const Range& each = kAnyNumber) const;
   // A name matching IsIdentifier.
   void ReadName(std::string_view key, std::string& out, bool allow_dash = false) const;
   // One of `choices`; `what` names the kind in the message ("vehicle type").
@@ -162,7 +166,7 @@ template <class Options>
 struct Field {
   std::string_view key;
   std::variant<double Options::*, int Options::*, bool Options::*, Vec3 Options::*,
-               std::string Options::*>
+               Vec2 Options::*, std::string Options::*>
       member;
   Range range = kAnyNumber;
 };
