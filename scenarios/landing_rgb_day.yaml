@@ -8,7 +8,7 @@ name: landing_rgb_day
 description: a hovering quadrotor chooses a landing spot free of people and structure from its downward camera and lands there
 tags: [slow, landing]
 seed: 1
-duration: 75
+duration: 120
 physics_dt: 0.002
 world: landing_area.xml
 vehicle_template: quadrotor.xml
@@ -21,9 +21,10 @@ vehicles:
     livery: [0.2, 0.4, 0.85]
 
 # 120 m x 120 m around the vehicle, every structure kind at its defaults;
-# 12 people within 20 m of the point below, a fifth of them standing.
+# 10 people within 30 m of the point below (2.8 per 1000 m2), a fifth of
+# them standing.
 layout: {}
-crowd: {people: 12}
+crowd: {people: 10, half_extent_m: 30}
 
 cameras:
   - name: belly
@@ -35,6 +36,9 @@ cameras:
     rate_hz: 10
     perception:
       pipeline: landing_spot
+      # sigma0 90 keeps the parallax of structure the wander shows
+      # (the default 30 damps every persistent difference; docs/landing.md).
+      evidence: {sigma0: 90}
       latency_ms: 50
 
 controllers:

@@ -6,7 +6,8 @@
   adds the people, so every seed is a different area. Standalone-loadable.
 
   - Ground: the grass of open_field.xml (checker of two greens with random
-    earth-coloured 0.5 m marks), texture for image registration from 20-40 m.
+    earth-coloured marks), at 0.125 m marks: texture for image registration
+    from 40 m down to the last metres of a descent.
   - Colour rule as open_field.xml: no saturated orange anywhere.
   - Depth range: statistic extent 100 m, so znear 0.1 m and zfar 1200 m.
   - Infrared: apparent temperatures in kelvin in <custom> ("ir:<material>",
@@ -27,12 +28,12 @@
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1="0.38 0.56 0.82"
              rgb2="0.86 0.89 0.93" width="512" height="3072"/>
-    <!-- The ground texture is coarse on purpose: one texel is 0.5 m, so the
-         random marks are blobs of a few pixels from 30 m, not sub-pixel
-         noise that mipmapping averages away. -->
+    <!-- One texel is 0.125 m (open_field.xml's grass is 0.5 m): about 1.7 px
+         from 30 m, and still texture for registration when the vehicle is
+         down to a few metres during its descent. -->
     <texture name="grass" type="2d" builtin="checker" rgb1="0.30 0.42 0.22"
              rgb2="0.34 0.44 0.26" mark="random" random="0.18" markrgb="0.42 0.41 0.33"
-             width="128" height="128"/>
+             width="512" height="512"/>
 
     <material name="ground" texture="grass" texuniform="true" texrepeat="0.015625 0.015625"
               specular="0.05" shininess="0.05" reflectance="0"/>

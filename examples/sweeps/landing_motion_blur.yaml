@@ -5,7 +5,6 @@ name: landing_motion_blur
 tags: [slow, breakdown]
 scenario: ../../scenarios/landing_rgb_day.yaml
 seeds: [1, 2, 3]
-set: {duration: 90}  # room for one relocation after an abort
 metrics:
   - {metric: landing_success, min: 1}
   - {metric: touchdown_clearance_m, min: 2}

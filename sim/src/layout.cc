@@ -277,7 +277,7 @@ std::vector<ActorSpec> LandingAreaActors(const LandingAreaOptions& o, double dur
     const Vec2 c = placer.Anywhere();
     out.push_back(Static("lawn" + std::to_string(k), "ground", "box",
                          Vec3(rng.Uniform(5, 15), rng.Uniform(5, 15), 0.01), Vec3(c.x(), c.y(), 0.01),
-                         rng.Uniform(0, 90), Pick(kLawn, rng), rng.Uniform(291, 296)));
+                         rng.Uniform(0, 90), Pick(kLawn, rng), rng.Uniform(291, 296), "grass"));
   }
   out.insert(out.end(), paths.begin(), paths.end());
   for (int k = 0; k < o.buildings; ++k) {

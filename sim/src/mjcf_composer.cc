@@ -91,8 +91,9 @@ Status ValidateActor(const ActorSpec& a) {
     if (!rpy.allFinite()) return Status::Error(where + ": rpy_deg must be finite");
   }
   if (!a.texture.empty() && a.texture != "tiles" && a.texture != "foliage" &&
-      a.texture != "gravel") {
-    return Status::Error(where + ": unknown texture '" + a.texture + "' (tiles | foliage | gravel)");
+      a.texture != "grass" && a.texture != "gravel") {
+    return Status::Error(where + ": unknown texture '" + a.texture +
+                         "' (tiles | foliage | grass | gravel)");
   }
   if (a.temperature_k && !(std::isfinite(*a.temperature_k) && *a.temperature_k > 0.0)) {
     return Status::Error(where + ": temperature_k must be > 0");
@@ -362,6 +363,9 @@ std::string ActorTexturesXml(const std::vector<ActorSpec>& actors) {
       {"foliage",
        "builtin=\"flat\" rgb1=\"1 1 1\" mark=\"random\" random=\"0.35\" "
        "markrgb=\"0.55 0.55 0.55\" width=\"64\" height=\"64\""},
+      {"grass",
+       "builtin=\"flat\" rgb1=\"1 1 1\" mark=\"random\" random=\"0.2\" "
+       "markrgb=\"0.8 0.8 0.8\" width=\"256\" height=\"256\""},
       {"gravel",
        "builtin=\"flat\" rgb1=\"1 1 1\" mark=\"random\" random=\"0.3\" "
        "markrgb=\"0.78 0.78 0.78\" width=\"128\" height=\"128\""},

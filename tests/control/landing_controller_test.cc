@@ -113,17 +113,20 @@ TEST(LandingControllerTest, CommitsAfterFiveStableAcceptedFrames) {
 }
 
 TEST(LandingControllerTest, CountsNothingBeforeTheMinimumEvaluationTime) {
-  // The default waits 2 s for the background to settle: accepted frames
-  // before then do not count, and five after it commit.
+  // The default waits min_eval_s (4 s) for the background to settle and
+  // structure to show: accepted frames before then do not count, and five
+  // after it commit.
+  const double wait = LandingOptions().min_eval_s;
   Flight f(LandingOptions{});
   const Vec3 spot(6, 2, 0);
-  f.Until([&](const LandingCommand&) { return f.seconds() >= 1.9; }, [&] { return Spot(spot); }, 5);
+  f.Until([&](const LandingCommand&) { return f.seconds() >= wait - 0.1; },
+          [&] { return Spot(spot); }, 10);
   EXPECT_EQ(f.state().mode, LandingMode::kHoverEval);
   const LandingCommand c = f.Until(
       ModeIs(LandingMode::kTranslate), [&] { return Spot(spot); }, 5);
   ASSERT_EQ(c.mode, LandingMode::kTranslate);
-  EXPECT_GE(f.seconds(), 2.0 + 4 * 0.1);
-  EXPECT_LT(f.seconds(), 2.0 + 6 * 0.1);
+  EXPECT_GE(f.seconds(), wait + 4 * 0.1);
+  EXPECT_LT(f.seconds(), wait + 6 * 0.1);
 }
 
 TEST(LandingControllerTest, RepeatedEstimatesCountOnce) {
@@ -288,26 +291,27 @@ TEST(LandingControllerTest, NothingSafeEndsInAForcedSlowDescentOnTheBestSpot) {
   EXPECT_TRUE(f.state().forced);
 }
 
-// While it evaluates, the vehicle circles the point 2 m in -y of where it
-// started at the wander speed (parallax for the structure evidence);
-// wander_speed 0 holds the start.
+// While it evaluates, the vehicle circles the point wander_radius_m in -y
+// of where it started at the wander speed (parallax for the structure
+// evidence); wander_speed 0 holds the start.
 TEST(LandingControllerTest, HoverEvaluationFliesTheWanderCircle) {
   Flight f;
-  const Vec3 centre(0, -2, 30);
+  const double r = LandingOptions().wander_radius_m, speed = LandingOptions().wander_speed;
+  const Vec3 centre(0, -r, 30);
   double speed_sum = 0;
   int samples = 0;
   double farthest = 0;
   for (int i = 0; i < static_cast<int>(15.0 / 0.02); ++i) {  // before T_search
     const LandingCommand c = f.Step(LandingSpotEstimate{});
     ASSERT_EQ(c.mode, LandingMode::kHoverEval);
-    EXPECT_NEAR(std::hypot(f.ego().p_world.x() - centre.x(), f.ego().p_world.y() - centre.y()), 2.0,
+    EXPECT_NEAR(std::hypot(f.ego().p_world.x() - centre.x(), f.ego().p_world.y() - centre.y()), r,
                 0.05);
     speed_sum += c.v_world.head<2>().norm();
     ++samples;
     farthest = std::max(farthest, (f.ego().p_world - Vec3(0, 0, 30)).norm());
   }
-  EXPECT_NEAR(speed_sum / samples, 0.8, 0.01);
-  EXPECT_GT(farthest, 3.9);  // across the circle from the start
+  EXPECT_NEAR(speed_sum / samples, speed, 0.01);
+  EXPECT_GT(farthest, 2 * r - 0.1);  // across the circle from the start
   LandingOptions still = Immediate();
   still.wander_speed = 0;
   Flight g(still);
@@ -324,9 +328,9 @@ TEST(LandingControllerTest, StraightDownIgnoresTheCamera) {
   f.ego().p_world = Vec3(3, -4, 10);
   const LandingSpotEstimate blocked = Spot(Vec3(20, 20, 0), 1.0, 0.2);
   LandingCommand c = f.Until(
-      ModeIs(LandingMode::kTranslate), [&] { return blocked; }, 5);
+      ModeIs(LandingMode::kTranslate), [&] { return blocked; }, 10);
   ASSERT_EQ(c.mode, LandingMode::kTranslate);
-  EXPECT_NEAR(f.seconds(), 2.0, 0.03);
+  EXPECT_NEAR(f.seconds(), o.min_eval_s, 0.03);
   EXPECT_NEAR(f.state().target.x(), 3, 1e-9);
   EXPECT_NEAR(f.state().target.y(), -4, 1e-9);
   c = f.Until(

@@ -162,6 +162,7 @@ LandingSpotEstimate ToMessage(const LandingSpot& spot, bool frame_valid) {
   e.spot_px = Vec2(spot.spot_px.x, spot.spot_px.y);
   e.clearance_px = spot.clearance_px;
   e.target_clearance_m = spot.target_clearance_m;
+  if (!spot.obstacle_mask.empty()) e.obstacle_mask = spot.obstacle_mask.clone();
   return e;
 }
 

@@ -80,6 +80,14 @@ Status VideoRecorder::AddLanding(const render::Frame& frame,
   if (Status st = Begin(frame, bgr); !st.ok()) return st;
   const bool seen = spot && spot->found;
   const cv::Scalar colour = seen && spot->accepted ? cv::Scalar(0, 220, 0) : cv::Scalar(0, 140, 255);
+  if (spot && !spot->obstacle_mask.empty()) {
+    // The obstacle mask, tinted red over the frame.
+    cv::Mat mask;
+    cv::resize(spot->obstacle_mask, mask, canvas_.size(), 0, 0, cv::INTER_NEAREST);
+    cv::Mat tinted = canvas_.clone();
+    tinted.setTo(cv::Scalar(0, 0, 255), mask);
+    cv::addWeighted(canvas_, 0.55, tinted, 0.45, 0, canvas_);
+  }
   if (seen) {
     const cv::Point c(cvRound(spot->spot_px.x()), cvRound(spot->spot_px.y()));
     cv::circle(canvas_, c, std::max(2, cvRound(spot->clearance_px)), colour, 2, cv::LINE_AA);

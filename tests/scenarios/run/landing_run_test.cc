@@ -1,5 +1,5 @@
 // The landing-spot pipeline and the landing controller in the closed loop
-// (scenarios/landing_rgb_day.yaml, cut to the minute the landing takes): the
+// (scenarios/landing_rgb_day.yaml, seed 1, cut to the 65 s the landing takes): the
 // vehicle touches down clear of the people and structures, from its camera
 // alone; a blind camera never lands it.
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ Scenario Landing() {
   auto s = LoadScenarioFile(kScenarios / "landing_rgb_day.yaml");
   EXPECT_TRUE(s.ok()) << s.status().message();
   Scenario out = s.value();
-  out.duration_s = 60;
+  out.duration_s = 65;
   return out;
 }
 
@@ -38,8 +38,13 @@ TEST(LandingRunTest, TouchesDownClearOfPeopleAndStructureFromItsCamera) {
   EXPECT_EQ(*r.Metric("landing_success"), 1.0);
   EXPECT_GE(*r.Metric("touchdown_clearance_m"), 2.0);
   EXPECT_LE(*r.Metric("time_to_decision_s"), 8.0);
-  EXPECT_LT(*r.Metric("time_to_touchdown_s"), 60.0);
+  EXPECT_LT(*r.Metric("time_to_touchdown_s"), 65.0);
   EXPECT_EQ(*r.Metric("landing_forced"), 0.0);
+  // The hover's wander shows a 3 m structure at least 1 px of parallax over
+  // 1/alpha frames (the evidence structure needs), and the closest person
+  // below 10 m is measured.
+  EXPECT_GE(*r.Metric("hover_parallax_px"), 1.0);
+  EXPECT_GE(*r.Metric("closest_person_m"), 1.0);
   // Formation metrics belong to formation controllers: none here.
   EXPECT_FALSE(r.Metric("formation_error_rms").has_value());
 }

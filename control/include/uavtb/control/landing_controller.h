@@ -56,9 +56,10 @@ const char* LandingPolicyName(LandingPolicy policy);  // "spot_selection", "stra
 
 struct LandingOptions {
   LandingPolicy policy = LandingPolicy::kSpotSelection;
-  // HOVER_EVAL counts no estimate before this long (chosen: 2 / alpha
-  // frames at 10 Hz, for the background model to settle).
-  double min_eval_s = 2.0;
+  // HOVER_EVAL counts no estimate before this long (chosen: 4 / alpha
+  // frames at 10 Hz: the background settles in 1 / alpha, and structure
+  // needs the wander's parallax of a few seconds more to show).
+  double min_eval_s = 4.0;
   int accept_frames = 5;         // N consecutive accepted estimates (chosen)
   double stable_m = 1.0;         // ... whose ground points agree within this (chosen)
   double search_after_s = 20.0;  // T_search (chosen)
@@ -80,9 +81,9 @@ struct LandingOptions {
   // wander_speed (0: holds the point). Only the camera's translation shows
   // 3-D structure as parallax, and a position-holding autopilot barely
   // moves: gusts of 1 m/s give a 3 m structure 0.1-0.2 px over 1/alpha
-  // frames from 30 m, the circle about 1.3 px (chosen; docs/landing.md).
-  double wander_radius_m = 2.0;
-  double wander_speed = 0.8;  // m/s
+  // frames from 30 m, this circle about 2.3 px (chosen; docs/landing.md).
+  double wander_radius_m = 3.0;
+  double wander_speed = 1.5;  // m/s
   double kp = 0.8;            // 1/s, horizontal (and climb) position gain
   double ground_height_m = 0.0;
   Status Validate() const;

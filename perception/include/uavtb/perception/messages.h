@@ -59,6 +59,9 @@ struct LandingSpotEstimate {
   // the nearest obstacle in view; < 0 when none was given or it lies
   // outside the view.
   double target_clearance_m = -1;
+  // The frame's obstacle mask (CV_8UC1 on the cut's grid, 255 = obstacle;
+  // this message's own copy), for overlays; empty when none was made.
+  cv::Mat obstacle_mask;
 };
 
 // Where a target is expected (world frame): a controller's held estimate of

@@ -119,7 +119,7 @@ struct ActorSpec {
   std::optional<double> temperature_k;
   // Surface texture under the colour (real roofs, crowns and gravel are not
   // flat colour, and registration and parallax need texture): "" (flat),
-  // "tiles", "foliage" or "gravel", grey random-mark textures the
+  // "tiles", "foliage", "grass" or "gravel", grey random-mark textures the
   // composer defines and `rgb` tints.
   std::string texture;
 };
