@@ -20,10 +20,11 @@ vehicles:
     start: {position: [0, 0, 30], yaw_deg: 0}
     livery: [0.2, 0.4, 0.85]
 
-# 120 m x 120 m around the vehicle, every structure kind at its defaults;
-# 10 people within 30 m of the point below (2.8 per 1000 m2), a fifth of
-# them standing.
-layout: {}
+# 120 m x 120 m around the vehicle, every structure kind at its defaults,
+# 40 % of them within 20 m of the point below (a built-up centre, so the
+# point below is often taken); 10 people within 30 m of it (2.8 per
+# 1000 m2), a fifth of them standing.
+layout: {cluster_fraction: 0.4}
 crowd: {people: 10, half_extent_m: 30}
 
 cameras:

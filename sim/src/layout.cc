@@ -113,15 +113,27 @@ class Placer {
  public:
   Placer(const LandingAreaOptions& o, Rng& rng) : o_(o), rng_(rng) {}
 
-  // A centre anywhere in the area.
+  // Draws whether the next object belongs to the cluster (probability
+  // cluster_fraction), which holds for all of its placement attempts.
+  void NextObject() { in_cluster_ = o_.cluster_fraction > 0 && rng_.Bernoulli(o_.cluster_fraction); }
+
+  // A centre for the current object: uniformly in the cluster's disc, or
+  // anywhere in the area.
   Vec2 Anywhere() {
-    return Vec2(o_.centre_x_m + rng_.Uniform(-o_.half_extent_m, o_.half_extent_m),
-                o_.centre_y_m + rng_.Uniform(-o_.half_extent_m, o_.half_extent_m));
+    const Vec2 origin(o_.centre_x_m, o_.centre_y_m);
+    if (in_cluster_) {
+      const double r = o_.cluster_radius_m * std::sqrt(rng_.Uniform());
+      const double t = rng_.Uniform(0, 2 * kPi);
+      return origin + r * Vec2(std::cos(t), std::sin(t));
+    }
+    return origin + Vec2(rng_.Uniform(-o_.half_extent_m, o_.half_extent_m),
+                         rng_.Uniform(-o_.half_extent_m, o_.half_extent_m));
   }
 
   // Tries `make` (a draw of the object, positions included) up to 100 times.
   template <typename Make>
   std::optional<ActorSpec> Place(Make make) {
+    NextObject();
     for (int attempt = 0; attempt < 100; ++attempt) {
       ActorSpec a = make();
       if (Fits(a)) {
@@ -149,6 +161,7 @@ class Placer {
 
   const LandingAreaOptions& o_;
   Rng& rng_;
+  bool in_cluster_ = false;
   std::vector<ActorSpec> placed_;
 };
 
@@ -213,6 +226,10 @@ Status LandingAreaOptions::Validate() const {
   }
   if (!(gap_m >= 0)) return Status::Error("gap_m must be >= 0");
   if (!(keep_clear_radius_m >= 0)) return Status::Error("keep_clear_radius_m must be >= 0");
+  if (!(cluster_fraction >= 0 && cluster_fraction <= 1)) {
+    return Status::Error("cluster_fraction must be in [0, 1]");
+  }
+  if (!(cluster_radius_m > 0)) return Status::Error("cluster_radius_m must be > 0");
   return Status::Ok();
 }
 
@@ -274,6 +291,7 @@ std::vector<ActorSpec> LandingAreaActors(const LandingAreaOptions& o, double dur
     paths.push_back(p);
   }
   for (int k = 0; k < o.lawns; ++k) {
+    placer.NextObject();
     const Vec2 c = placer.Anywhere();
     out.push_back(Static("lawn" + std::to_string(k), "ground", "box",
                          Vec3(rng.Uniform(5, 15), rng.Uniform(5, 15), 0.01), Vec3(c.x(), c.y(), 0.01),

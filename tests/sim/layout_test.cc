@@ -116,6 +116,35 @@ TEST(LandingAreaTest, PlacesEveryStructureApartAndInRange) {
   }
 }
 
+TEST(LandingAreaTest, ClusterFractionDrawsThatShareNearTheCentre) {
+  LandingAreaOptions o;
+  o.cluster_fraction = 1.0;
+  o.cluster_radius_m = 25.0;
+  o.buildings = 3;
+  o.trees = 8;
+  for (const ActorSpec& a : LandingAreaActors(o, 10, 6)) {
+    if (!IsStructure(a) && a.category != "ground") continue;
+    if (a.name.rfind("path", 0) == 0) continue;  // paths cross the whole area
+    EXPECT_LE(a.positions.front().head<2>().norm(), o.cluster_radius_m + 1e-9) << a.name;
+  }
+  // A share of 0.4 puts 40 % of the trees in the cluster, and the even
+  // draws add their 8.7 % (the disc's share of the square) of the rest:
+  // 0.45 of 200 trees, sd 0.035; a crowded cluster drops a few.
+  o = LandingAreaOptions();
+  o.cluster_fraction = 0.4;
+  int near = 0, trees = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    for (const ActorSpec& a : LandingAreaActors(o, 10, seed)) {
+      if (a.category != "tree" || a.shape != "sphere") continue;
+      ++trees;
+      near += a.positions.front().head<2>().norm() <= o.cluster_radius_m;
+    }
+  }
+  const double share = static_cast<double>(near) / trees;
+  EXPECT_GT(share, 0.45 - 3 * 0.035);
+  EXPECT_LT(share, 0.45 + 3 * 0.035);
+}
+
 TEST(LandingAreaTest, DrivingCarsGoUpAndDownAPathAtTheirSpeed) {
   LandingAreaOptions o;
   o.driving_cars = 1;

@@ -41,6 +41,12 @@ struct LandingAreaOptions {
   double gap_m = 1.5;                   // least distance between footprints
   // A disc around (centre_x, centre_y) kept free of structure, 0: none.
   double keep_clear_radius_m = 0.0;
+  // The share of the structures (and lawns) placed within
+  // cluster_radius_m of the centre instead of anywhere in the square: a
+  // built-up centre where the point below is often taken (0: spread
+  // evenly). Decided per object, before its placement attempts.
+  double cluster_fraction = 0.0;
+  double cluster_radius_m = 20.0;
   Status Validate() const;
 };
 

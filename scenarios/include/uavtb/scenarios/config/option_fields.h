@@ -156,6 +156,8 @@ inline constexpr Field<LandingAreaOptions> kLandingAreaFields[] = {
     {"car_speed_mps", &LandingAreaOptions::car_speed_mps, kPositive},
     {"gap_m", &LandingAreaOptions::gap_m, kNonNegative},
     {"keep_clear_radius_m", &LandingAreaOptions::keep_clear_radius_m, kNonNegative},
+    {"cluster_fraction", &LandingAreaOptions::cluster_fraction, kUnit},
+    {"cluster_radius_m", &LandingAreaOptions::cluster_radius_m, kPositive},
 };
 
 // crowd: people on seeded correlated random walks (sim/layout.h).
