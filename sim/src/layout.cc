@@ -47,7 +47,7 @@ Vec3 Pick(const std::array<std::array<double, 3>, N>& palette, Rng& rng) {
 
 double Draw(Rng& rng, const Vec2& range) { return rng.Uniform(range.x(), range.y()); }
 
-double YawOf(const ActorSpec& a) {
+double ActorYawRad(const ActorSpec& a) {
   return a.rpy_deg.empty() ? 0.0 : DegToRad(a.rpy_deg.front().z());
 }
 
@@ -58,7 +58,7 @@ Vec2 Centre(const ActorSpec& a) { return a.positions.front().head<2>(); }
 std::vector<Vec2> Outline(const ActorSpec& a) {
   std::vector<Vec2> out;
   const Vec2 c = Centre(a);
-  const double yaw = YawOf(a);
+  const double yaw = ActorYawRad(a);
   if (a.shape == "box") {
     const Vec2 h = a.size.head<2>();
     const Eigen::Rotation2Dd R(yaw);
@@ -81,7 +81,7 @@ std::vector<Vec2> Outline(const ActorSpec& a) {
 
 double Separation(const ActorSpec& a, const ActorSpec& b) {
   const auto distance_to = [](const ActorSpec& x, const Vec2& p) {
-    return FootprintDistance(x, x.positions.front(), YawOf(x), p);
+    return FootprintDistance(x, x.positions.front(), ActorYawRad(x), p);
   };
   if (distance_to(a, Centre(b)) == 0.0 || distance_to(b, Centre(a)) == 0.0) return 0.0;
   double d = std::numeric_limits<double>::infinity();
@@ -152,7 +152,7 @@ class Placer {
     const Vec2 origin(o_.centre_x_m, o_.centre_y_m);
     if ((c - origin).cwiseAbs().maxCoeff() > o_.half_extent_m) return false;
     if (o_.keep_clear_radius_m > 0 &&
-        FootprintDistance(a, a.positions.front(), YawOf(a), origin) < o_.keep_clear_radius_m) {
+        FootprintDistance(a, a.positions.front(), ActorYawRad(a), origin) < o_.keep_clear_radius_m) {
       return false;
     }
     return std::all_of(placed_.begin(), placed_.end(),
@@ -171,7 +171,7 @@ ActorSpec DrivingCar(std::string name, const ActorSpec& path, double speed, doub
                      double duration_s, const Vec3& rgb) {
   ActorSpec car = Static(std::move(name), "car", "box", Vec3(2.2, 0.9, 0.7), Vec3::Zero(), 0, rgb,
                          330.0);  // running engine
-  const double yaw = YawOf(path);
+  const double yaw = ActorYawRad(path);
   const Vec2 dir(std::cos(yaw), std::sin(yaw));
   const Vec2 c = Centre(path);
   const double yaw_deg = RadToDeg(yaw);
@@ -370,7 +370,7 @@ std::vector<ActorSpec> CrowdActors(const CrowdOptions& o, double duration_s,
   const auto free = [&](const Vec2& p, double margin) {
     if ((p - origin).cwiseAbs().maxCoeff() > o.half_extent_m) return false;
     return std::all_of(fixed.begin(), fixed.end(), [&](const ActorSpec* a) {
-      return FootprintDistance(*a, a->positions.front(), YawOf(*a), p) >= margin;
+      return FootprintDistance(*a, a->positions.front(), ActorYawRad(*a), p) >= margin;
     });
   };
   std::vector<ActorSpec> out;

@@ -90,10 +90,12 @@ Status ValidateActor(const ActorSpec& a) {
   for (const Vec3& rpy : a.rpy_deg) {
     if (!rpy.allFinite()) return Status::Error(where + ": rpy_deg must be finite");
   }
-  if (!a.texture.empty() && a.texture != "tiles" && a.texture != "foliage" &&
-      a.texture != "grass" && a.texture != "gravel") {
-    return Status::Error(where + ": unknown texture '" + a.texture +
-                         "' (tiles | foliage | grass | gravel)");
+  if (!a.texture.empty() &&
+      std::find(std::begin(kActorTextures), std::end(kActorTextures), a.texture) ==
+          std::end(kActorTextures)) {
+    std::string known;
+    for (std::string_view t : kActorTextures) known += (known.empty() ? "" : " | ") + std::string(t);
+    return Status::Error(where + ": unknown texture '" + a.texture + "' (" + known + ")");
   }
   if (a.temperature_k && !(std::isfinite(*a.temperature_k) && *a.temperature_k > 0.0)) {
     return Status::Error(where + ": temperature_k must be > 0");
@@ -355,6 +357,7 @@ std::string ActorXml(const ActorSpec& actor) {
 
 // The actor textures (ActorSpec::texture), grey so the geom's rgba tints
 // them: cube maps of random marks, as the worlds' ground textures.
+// Each name of kActorTextures has its attributes here (a test checks).
 std::string ActorTexturesXml(const std::vector<ActorSpec>& actors) {
   static const std::vector<std::pair<std::string, std::string>> kTextures = {
       {"tiles",

@@ -259,6 +259,31 @@ TEST(LayoutOptionsTest, ValidateNamesTheBadKey) {
   EXPECT_NE(crowd.Validate().message().find("speed_mps"), std::string::npos);
 }
 
+TEST_F(SimTest, EveryActorTextureComposesAndAnUnknownOneIsAnError) {
+  WorldSpec spec = SpecWith(testing::kFlatWorld);
+  for (std::string_view t : kActorTextures) {
+    ActorSpec a;
+    a.name = "box_" + std::string(t);
+    a.texture = std::string(t);
+    a.times_s = {0};
+    a.positions = {Vec3(5, 0, 0.5)};
+    spec.actors.push_back(a);
+  }
+  std::unique_ptr<World> world = MakeWorld(spec);
+  ASSERT_TRUE(world);
+  for (std::string_view t : kActorTextures) {
+    EXPECT_NE(world->mjcf().find("<texture name=\"uavtb_actor_" + std::string(t) + "\""),
+              std::string::npos)
+        << t;
+  }
+  spec.actors.front().texture = "marble";
+  const StatusOr<std::unique_ptr<World>> bad = World::Create(spec);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("unknown texture 'marble' (tiles | foliage | grass | gravel)"),
+            std::string::npos)
+      << bad.status().message();
+}
+
 TEST_F(SimTest, WorldAddsTheSeededActorsWithTexturesAndTemperatures) {
   WorldSpec spec;
   spec.world_file = SourcePath("worlds/landing_area.xml");

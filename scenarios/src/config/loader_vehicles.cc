@@ -148,7 +148,9 @@ void Parser::ParseActor(const Value& item) {
                 {"obstacle", "person", "car", "building", "tree", "fence", "ground"},
                 "actor category");
   m->Read("temperature_k", a.temperature_k, kPositive);
-  m->ReadChoice("texture", a.texture, {"tiles", "foliage", "grass", "gravel"}, "actor texture");
+  m->ReadChoice("texture", a.texture,
+                Keys(std::begin(sim::kActorTextures), std::end(sim::kActorTextures)),
+                "actor texture");
   a.airframe = ReadAirframeSkin(*m);
   for (const char* key : {"shape", "size"}) {
     if (a.airframe && m->Has(key) && !doc_.failed()) {

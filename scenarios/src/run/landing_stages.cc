@@ -125,7 +125,8 @@ void LandingObserverStage::WatchParallax(const LandingStatus& st, const VehicleS
   const double moved =
       (hover_track_.back() - hover_track_[hover_track_.size() - 1 - parallax_frames_]).norm();
   const double h = std::max(height, kParallaxStructureM + 1.0);
-  parallax_px_.push_back(focal_px_ * moved * (1.0 / (h - kParallaxStructureM) - 1.0 / h));
+  metrics_.hover_parallax_samples_px.push_back(focal_px_ * moved *
+                                              (1.0 / (h - kParallaxStructureM) - 1.0 / h));
 }
 
 Status LandingObserverStage::Step(Tick now, StageTimer&) {
@@ -155,11 +156,6 @@ Status LandingObserverStage::Step(Tick now, StageTimer&) {
     metrics_.touchdown_clearance_m =
         NearestFootprint(p, [](const std::string& c) { return c != "ground"; });
     metrics_.forced = st->forced || st->command.mode == control::LandingMode::kForced;
-  }
-  if (!parallax_px_.empty()) {
-    std::vector<double> v = parallax_px_;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    metrics_.hover_parallax_px = v[v.size() / 2];
   }
   return Status::Ok();
 }

@@ -92,7 +92,6 @@ class LandingObserverStage final : public Stage {
   double focal_px_ = 0.0;  // of the controller's camera
   int parallax_frames_ = 10;  // 1/alpha frames, in control periods
   std::vector<Vec2> hover_track_;  // true horizontal positions while evaluating
-  std::vector<double> parallax_px_;
 };
 
 }  // namespace uavtb::scenarios

@@ -108,6 +108,12 @@ std::vector<MetricValue> MetricsAccumulator::Finish() const {
 
 std::vector<MetricValue> LandingMetrics::Finish() const {
   const bool landed = !std::isnan(touchdown_s);
+  double hover_parallax_px = std::numeric_limits<double>::quiet_NaN();
+  if (!hover_parallax_samples_px.empty()) {
+    std::vector<double> v = hover_parallax_samples_px;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    hover_parallax_px = v[v.size() / 2];
+  }
   return {
       {"landing_success", landed && touchdown_clearance_m >= kSuccessClearanceM ? 1.0 : 0.0},
       {"touchdown_clearance_m", touchdown_clearance_m},

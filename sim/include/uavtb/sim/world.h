@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "uavtb/core/status.h"
@@ -119,10 +120,13 @@ struct ActorSpec {
   std::optional<double> temperature_k;
   // Surface texture under the colour (real roofs, crowns and gravel are not
   // flat colour, and registration and parallax need texture): "" (flat),
-  // "tiles", "foliage", "grass" or "gravel", grey random-mark textures the
-  // composer defines and `rgb` tints.
+  // one of kActorTextures, grey random-mark textures the composer defines
+  // and `rgb` tints.
   std::string texture;
 };
+
+// The names ActorSpec::texture may take.
+inline constexpr std::string_view kActorTextures[] = {"tiles", "foliage", "grass", "gravel"};
 
 // World cameras are named "<kWorldCameraOwner>/<camera>", as if carried by a
 // vehicle of that name, so no vehicle or actor may take it.

@@ -85,8 +85,9 @@ struct LandingMetrics {
   bool forced = false;
   // Below 10 m, before touchdown; NaN with nobody in the scene.
   double closest_person_m = std::numeric_limits<double>::quiet_NaN();
-  // Median over the hover evaluation (LandingObserverStage).
-  double hover_parallax_px = std::numeric_limits<double>::quiet_NaN();
+  // Per control period of the hover evaluation (LandingObserverStage);
+  // hover_parallax_px is their median (NaN without any).
+  std::vector<double> hover_parallax_samples_px;
   // landing_success (1 or 0), touchdown_clearance_m, time_to_decision_s,
   // time_to_touchdown_s, landing_aborts, landing_forced, closest_person_m,
   // hover_parallax_px.
