@@ -29,8 +29,7 @@ Vec3 Approach(const LandingOptions& o, const VehicleState& ego, const Vec3& goal
 // velocity as feed-forward. It starts
 // at the hover point and reaches the circle within its first quarter turn
 // (the centre sits wander_radius_m off, in -y).
-Vec3 Wander(const LandingOptions& o, const VehicleState& ego, const Vec3& hover_point,
-            Tick since) {
+Vec3 Wander(const LandingOptions& o, const VehicleState& ego, const Vec3& hover_point, Tick since) {
   if (o.policy == LandingPolicy::kStraightDown || o.wander_speed <= 0 || o.wander_radius_m <= 0) {
     return Approach(o, ego, hover_point, o.translate_speed);
   }

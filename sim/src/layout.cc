@@ -115,7 +115,9 @@ class Placer {
 
   // Draws whether the next object belongs to the cluster (probability
   // cluster_fraction), which holds for all of its placement attempts.
-  void NextObject() { in_cluster_ = o_.cluster_fraction > 0 && rng_.Bernoulli(o_.cluster_fraction); }
+  void NextObject() {
+    in_cluster_ = o_.cluster_fraction > 0 && rng_.Bernoulli(o_.cluster_fraction);
+  }
 
   // A centre for the current object: uniformly in the cluster's disc, or
   // anywhere in the area.
@@ -151,8 +153,8 @@ class Placer {
     const Vec2 c = Centre(a);
     const Vec2 origin(o_.centre_x_m, o_.centre_y_m);
     if ((c - origin).cwiseAbs().maxCoeff() > o_.half_extent_m) return false;
-    if (o_.keep_clear_radius_m > 0 &&
-        FootprintDistance(a, a.positions.front(), ActorYawRad(a), origin) < o_.keep_clear_radius_m) {
+    if (o_.keep_clear_radius_m > 0 && FootprintDistance(a, a.positions.front(), ActorYawRad(a),
+                                                        origin) < o_.keep_clear_radius_m) {
       return false;
     }
     return std::all_of(placed_.begin(), placed_.end(),
@@ -294,19 +296,20 @@ std::vector<ActorSpec> LandingAreaActors(const LandingAreaOptions& o, double dur
     placer.NextObject();
     const Vec2 c = placer.Anywhere();
     out.push_back(Static("lawn" + std::to_string(k), "ground", "box",
-                         Vec3(rng.Uniform(5, 15), rng.Uniform(5, 15), 0.01), Vec3(c.x(), c.y(), 0.01),
-                         rng.Uniform(0, 90), Pick(kLawn, rng), rng.Uniform(291, 296), "grass"));
+                         Vec3(rng.Uniform(5, 15), rng.Uniform(5, 15), 0.01),
+                         Vec3(c.x(), c.y(), 0.01), rng.Uniform(0, 90), Pick(kLawn, rng),
+                         rng.Uniform(291, 296), "grass"));
   }
   out.insert(out.end(), paths.begin(), paths.end());
   for (int k = 0; k < o.buildings; ++k) {
     const auto a = placer.Place([&] {
       const double height = Draw(rng, o.building_height_m);
       const Vec2 c = placer.Anywhere();
-      return Static("building" + std::to_string(k), "building", "box",
-                    Vec3(Draw(rng, o.building_half_size_m), Draw(rng, o.building_half_size_m),
-                         0.5 * height),
-                    Vec3(c.x(), c.y(), 0.5 * height), rng.Uniform(0, 90), Pick(kRoof, rng),
-                    rng.Uniform(300, 318), "tiles");  // roofs in sun
+      return Static(
+          "building" + std::to_string(k), "building", "box",
+          Vec3(Draw(rng, o.building_half_size_m), Draw(rng, o.building_half_size_m), 0.5 * height),
+          Vec3(c.x(), c.y(), 0.5 * height), rng.Uniform(0, 90), Pick(kRoof, rng),
+          rng.Uniform(300, 318), "tiles");  // roofs in sun
     });
     if (a) out.push_back(*a);
   }
@@ -384,10 +387,10 @@ std::vector<ActorSpec> CrowdActors(const CrowdOptions& o, double duration_s,
                         rng.Uniform(-o.half_extent_m, o.half_extent_m));
       if (free(p, margin)) break;
     }
-    ActorSpec a = Static("person" + std::to_string(k), "person", "capsule",
-                         Vec3(radius, 0.5 * height - radius, radius),
-                         Vec3(p.x(), p.y(), 0.5 * height), 0, Pick(kClothing, rng),
-                         o.temperature_k);
+    ActorSpec a =
+        Static("person" + std::to_string(k), "person", "capsule",
+               Vec3(radius, 0.5 * height - radius, radius), Vec3(p.x(), p.y(), 0.5 * height), 0,
+               Pick(kClothing, rng), o.temperature_k);
     const bool standing = rng.Bernoulli(o.standing_fraction);
     const double speed = Draw(rng, o.speed_mps);
     double heading = rng.Uniform(0, 2 * kPi);

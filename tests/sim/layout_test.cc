@@ -279,8 +279,9 @@ TEST_F(SimTest, EveryActorTextureComposesAndAnUnknownOneIsAnError) {
   spec.actors.front().texture = "marble";
   const StatusOr<std::unique_ptr<World>> bad = World::Create(spec);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("unknown texture 'marble' (tiles | foliage | grass | gravel)"),
-            std::string::npos)
+  EXPECT_NE(
+      bad.status().message().find("unknown texture 'marble' (tiles | foliage | grass | gravel)"),
+      std::string::npos)
       << bad.status().message();
 }
 

@@ -126,7 +126,7 @@ void LandingObserverStage::WatchParallax(const LandingStatus& st, const VehicleS
       (hover_track_.back() - hover_track_[hover_track_.size() - 1 - parallax_frames_]).norm();
   const double h = std::max(height, kParallaxStructureM + 1.0);
   metrics_.hover_parallax_samples_px.push_back(focal_px_ * moved *
-                                              (1.0 / (h - kParallaxStructureM) - 1.0 / h));
+                                               (1.0 / (h - kParallaxStructureM) - 1.0 / h));
 }
 
 Status LandingObserverStage::Step(Tick now, StageTimer&) {

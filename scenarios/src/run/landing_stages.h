@@ -89,8 +89,8 @@ class LandingObserverStage final : public Stage {
   int vehicle_;
   LandingMetrics& metrics_;
   Channel<LandingStatus>* status_ = nullptr;
-  double focal_px_ = 0.0;  // of the controller's camera
-  int parallax_frames_ = 10;  // 1/alpha frames, in control periods
+  double focal_px_ = 0.0;          // of the controller's camera
+  int parallax_frames_ = 10;       // 1/alpha frames, in control periods
   std::vector<Vec2> hover_track_;  // true horizontal positions while evaluating
 };
 
